@@ -9,7 +9,11 @@
 #include "clino/host/budget/database.hpp"
 #include "clino/host/budget/report.hpp"
 #include "clino/host/errors.hpp"
+#include "clino/host/io/command_files.hpp"
+#include "clino/host/sensors/sensor_database.hpp"
 #include "commands.hpp"
+#include "flag_numbers.hpp"
+#include "standard_streams.hpp"
 
 namespace clino::app {
 
@@ -62,6 +66,9 @@ Examples
   clino budget --requirement 0.1 --temp 70
   clino budget --sensor IIS2ICLX --monte-carlo 20000)";
 
+// Each draw simulates a log: a million take hours, and more would only exhaust memory.
+constexpr int kMaxMonteCarloDraws = 1000000;
+
 hb::Format parse_format(const std::string& f) {
     if (f == "csv") return hb::Format::csv;
     if (f == "json") return hb::Format::json;
@@ -84,6 +91,14 @@ void run(const BudgetOptions& o) {
         throw host::UsageError("budget: give exactly one of --sensor, --compare, --requirement");
     if (o.monte_carlo_draws != 0 && o.sensor.empty())
         throw host::UsageError("budget: --monte-carlo needs --sensor");
+    if (o.monte_carlo_draws > kMaxMonteCarloDraws)
+        throw host::UsageError("--monte-carlo " + std::to_string(o.monte_carlo_draws) + ": at most " +
+                               std::to_string(kMaxMonteCarloDraws) + " draws");
+    host::CommandFiles files;
+    if (host::names_part_file(o.sensor)) files.reads("--sensor", o.sensor);
+    for (const std::string& name : o.compare)
+        if (host::names_part_file(name)) files.reads("--compare", name);
+    files.writes("standard output", "-").check();
     const hb::FigureSet set = o.figures == "note" ? hb::FigureSet::note
                               : o.figures == "max" ? hb::FigureSet::max
                                                    : hb::FigureSet::typ;
@@ -107,7 +122,7 @@ void run(const BudgetOptions& o) {
         out = hb::render_ranking(hb::rank_for_requirement(parts, o.requirement_deg, crit, c, o.calibration),
                                  o.requirement_deg, crit, c, format);
     }
-    std::fputs(out.c_str(), stdout);
+    print(out);
 }
 
 }  // namespace
@@ -127,10 +142,13 @@ void register_budget(CLI::App& app) {
                o->requirement_given = true;
            },
            "rank the database's parts that meet this tilt accuracy")
-        ->type_name("DEG");
+        ->type_name("DEG")
+        ->check(finite_number());
     cmd->add_option("--criterion", o->criterion, "total a requirement is checked on: worst (default) or rss")
         ->check(CLI::IsMember({"worst", "rss"}));
-    cmd->add_option("--angle", o->angle_deg, "tilt angle the errors are evaluated at (default 30)")->type_name("DEG");
+    cmd->add_option("--angle", o->angle_deg, "tilt angle the errors are evaluated at (default 30)")
+        ->type_name("DEG")
+        ->check(finite_number());
     cmd->add_option_function<double>(
            "--temp",
            [o](double v) {
@@ -138,8 +156,11 @@ void register_budget(CLI::App& app) {
                o->temp_given = true;
            },
            "operating temperature; drift accumulates from 25 degC (default: the part's maximum)")
-        ->type_name("DEGC");
-    cmd->add_option("--odr", o->odr_hz, "output data rate; noise bandwidth ODR/2 (default 50)")->type_name("HZ");
+        ->type_name("DEGC")
+        ->check(finite_number());
+    cmd->add_option("--odr", o->odr_hz, "output data rate; noise bandwidth ODR/2 (default 50)")
+        ->type_name("HZ")
+        ->check(finite_number());
     cmd->add_option("--window", o->window_n, "n-sample mean after the sensor, noise / sqrt(n) (default 1)")
         ->type_name("N");
     cmd->add_option("--axes", o->axes, "estimator: 1 asin(X), 2 atan2(X, Y), 3 three-axis (default: the part's)")
@@ -152,19 +173,22 @@ void register_budget(CLI::App& app) {
         ->check(CLI::IsMember({"typ", "max", "note", "datasheet"}));
     cmd->add_option("--monte-carlo", o->monte_carlo_draws, "draw N sensors and check the budget (with --sensor)")
         ->type_name("N");
-    cmd->add_option("--seed", o->seed, "Monte Carlo seed (default 1)");
+    cmd->add_option("--seed", o->seed, "Monte Carlo seed (default 1)")->check(non_negative_integer());
     cmd->add_option("--factory-residual", o->calibration.factory_residual_fraction,
                     "fraction of sensitivity, zero-g, cross-axis, misalignment left by factory calibration (default 0)")
         ->check(CLI::Range(0.0, 1.0))
-        ->type_name("F");
+        ->type_name("F")
+        ->check(finite_number());
     cmd->add_option("--temp-residual", o->calibration.temperature_residual_fraction,
                     "fraction of the temperature terms left by temperature compensation (default 0.1)")
         ->check(CLI::Range(0.0, 1.0))
-        ->type_name("F");
+        ->type_name("F")
+        ->check(finite_number());
     cmd->add_option("--runtime-residual", o->calibration.runtime_residual_fraction,
                     "fraction of the life terms left by runtime calibration (default 0.1)")
         ->check(CLI::Range(0.0, 1.0))
-        ->type_name("F");
+        ->type_name("F")
+        ->check(finite_number());
     cmd->callback([o]() { run(*o); });
 }
 

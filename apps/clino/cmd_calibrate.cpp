@@ -12,9 +12,12 @@
 #include "clino/host/errors.hpp"
 
 #include "clino/host/calib/calibrate_command.hpp"
+#include "clino/host/io/command_files.hpp"
 #include "column_options.hpp"
 #include "commands.hpp"
 #include "flag_numbers.hpp"
+#include "messages.hpp"
+#include "standard_streams.hpp"
 
 namespace clino::app {
 
@@ -150,12 +153,17 @@ void register_calibrate(CLI::App& app) {
     cmd->callback([flags] {
         apply(*flags);
         host::calib::CalibrateOptions& o = flags->options;
-        o.fit.warn = [](const std::string& w) { std::fprintf(stderr, "clino: warning: %s\n", w.c_str()); };
+        host::CommandFiles files;
+        for (const std::string& in : o.inputs) files.reads("input", in);
+        files.reads("--base", o.base).writes("-o", o.output);
+        if (!flags->quiet && o.output != "-") files.writes("standard output", "-");  // the report
+        files.check();
+        o.fit.warn = warn;
         const host::calib::CalibrateOutcome out = host::calib::run_calibrate(o);
         if (flags->quiet) return;
         // The report goes where the calibration file does not.
-        std::FILE* to = o.output == "-" ? stderr : stdout;
-        std::fputs(out.report.c_str(), to);
+        if (o.output == "-") std::fputs(out.report.c_str(), stderr);
+        else print(out.report);
     });
 }
 

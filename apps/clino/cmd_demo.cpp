@@ -4,9 +4,11 @@
 #include <memory>
 
 #include "clino/host/demo/tilt_demo.hpp"
+#include "clino/host/io/command_files.hpp"
 #include "clino/host/io/csv_writer.hpp"
 #include "clino/host/io/output_file.hpp"
 #include "commands.hpp"
+#include "flag_numbers.hpp"
 
 namespace clino::app {
 
@@ -73,18 +75,27 @@ void register_demo(CLI::App& app) {
         "platform turning 0 -> 60 deg, runs the static inclinometer on it and prints a table of true vs\n"
         "estimated angles, the RMS and maximum errors, and the measured scatter during rests beside the\n"
         "inclinometer's own estimate err_deg. Deterministic for a given --seed.");
-    cmd->add_option("--seed", f->config.seed, "random seed of the noise (default 1)");
-    cmd->add_option("--noise-density", f->noise_ug, "noise density, ug/sqrt(Hz) (default 15)")->type_name("UG");
-    cmd->add_option("--odr", f->config.sensor.odr_hz, "output data rate, Hz (default 50)")->type_name("HZ");
-    cmd->add_option("--offset-mg", f->offset_mg, "zero-g offset of the X axis, mg (default 0)")->type_name("MG");
+    cmd->add_option("--seed", f->config.seed, "random seed of the noise (default 1)")
+        ->check(non_negative_integer());
+    cmd->add_option("--noise-density", f->noise_ug, "noise density, ug/sqrt(Hz) (default 15)")
+        ->type_name("UG")
+        ->check(finite_number());
+    cmd->add_option("--odr", f->config.sensor.odr_hz, "output data rate, Hz (default 50)")
+        ->type_name("HZ")
+        ->check(finite_number());
+    cmd->add_option("--offset-mg", f->offset_mg, "zero-g offset of the X axis, mg (default 0)")
+        ->type_name("MG")
+        ->check(finite_number());
     cmd->add_option("--sensitivity-error", f->sensitivity_pct, "sensitivity error of the X axis, % (default 0)")
-        ->type_name("PCT");
+        ->type_name("PCT")
+        ->check(finite_number());
     cmd->add_option("--window", f->config.window_samples, "moving average of the inclinometer, samples (default 16)")
         ->type_name("N");
     cmd->add_option("--rows", f->config.table_rows, "time points in the table (default 16)")->type_name("N");
     cmd->add_option("--save", f->save, "also write the simulated log as CSV (time_s, acc_x_g, acc_y_g, true_deg)")
         ->type_name("FILE");
     cmd->callback([f] {
+        host::CommandFiles().writes("--save", f->save).writes("standard output", "-").check();
         f->config.sensor.noise_density_g_per_rthz = f->noise_ug * 1e-6;
         f->config.sensor.offset_g.x = f->offset_mg * 1e-3;
         f->config.sensor.sensitivity_error.x = f->sensitivity_pct * 1e-2;

@@ -5,10 +5,13 @@
 #include "clino/host/calib/calibration_json.hpp"
 #include "clino/host/errors.hpp"
 #include "clino/host/fusion/gyro_temperature_file.hpp"
-#include "clino/host/io/output_file.hpp"
+#include "clino/host/io/command_files.hpp"
 #include "clino/host/fusion/fuse_csv.hpp"
 #include "column_options.hpp"
 #include "commands.hpp"
+#include "flag_numbers.hpp"
+#include "messages.hpp"
+#include "standard_streams.hpp"
 
 namespace clino::app {
 
@@ -76,7 +79,9 @@ void register_fuse(CLI::App& app) {
     cmd->add_option("--save-gyro-tempco", opts->save_gyro_temperature,
                     "at the end, write the bias-vs-temperature model learned online (needs temp_degc; online only)")
         ->type_name("FILE");
-    cmd->add_option("--odr", opts->odr_hz, "sample rate of a file without a time column")->type_name("HZ");
+    cmd->add_option("--odr", opts->odr_hz, "sample rate of a file without a time column")
+        ->type_name("HZ")
+        ->check(finite_number());
     cmd->add_flag("--float", opts->single_precision,
                   "compute in single precision, as the embedded build does (online only)");
     cmd->add_flag("-v,--verbose", *verbose, "print a summary line on standard error");
@@ -84,19 +89,26 @@ void register_fuse(CLI::App& app) {
 
     cmd->callback([opts, verbose, print_params, cal_file, tempco_file] {
         if (*print_params) {
-            std::fputs(host::fusion_params_json(host::fuse_params(*opts)).c_str(), stdout);
+            print(host::fusion_params_json(host::fuse_params(*opts)));
             return;
         }
         if (opts->input.empty()) throw host::UsageError("input is required (see --help)");
+        host::CommandFiles()
+            .reads("input", opts->input)
+            .reads("--params", opts->params_path)
+            .reads("--cal", *cal_file)
+            .reads("--gyro-tempco", *tempco_file)
+            .writes("-o", opts->output)
+            .writes("--save-gyro-tempco", opts->save_gyro_temperature)
+            .check();
         if (!cal_file->empty()) {
-            host::refuse_overwriting_input(*cal_file, opts->output);
             const host::calib::Calibration c = host::calib::read_calibration_file(*cal_file);
             if (c.axes != 3)
                 throw host::UsageError("--cal " + *cal_file + ": a two-axis calibration cannot calibrate a three-axis IMU");
             opts->calibration = c.model;
         }
         if (!tempco_file->empty()) opts->gyro_temperature = host::read_gyro_temperature_file(*tempco_file);
-        opts->warn = [](const std::string& w) { std::fprintf(stderr, "clino: warning: %s\n", w.c_str()); };
+        opts->warn = warn;
         const host::FuseCsvSummary s = host::run_fuse_csv(*opts);
         if (*verbose)
             std::fprintf(stderr,

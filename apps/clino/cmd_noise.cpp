@@ -13,9 +13,13 @@
 #include "clino/host/analysis/noise_plot.hpp"
 #include "clino/host/analysis/noise_report.hpp"
 #include "clino/host/errors.hpp"
+#include "clino/host/io/command_files.hpp"
 #include "clino/host/io/output_file.hpp"
 #include "column_options.hpp"
 #include "commands.hpp"
+#include "flag_numbers.hpp"
+#include "messages.hpp"
+#include "standard_streams.hpp"
 
 namespace clino::app {
 
@@ -107,10 +111,10 @@ void run(const NoiseCommand& o) {
 
     // The figure's name is checked, and its folder opened, before the analysis starts, so a
     // mistyped --plot costs nothing; the figure appears only once it is drawn completely.
+    host::CommandFiles().reads("input", o.input).writes("--plot", o.plot).writes("standard output", "-").check();
     std::unique_ptr<host::OutputFile> plot;
     if (!o.plot.empty()) {
         host::plot_format_of(o.plot);
-        host::refuse_overwriting_input(o.input, o.plot, "--plot");
         plot = std::make_unique<host::OutputFile>(o.plot);
     }
 
@@ -121,7 +125,7 @@ void run(const NoiseCommand& o) {
     });
     const double rate_hz = host::noise_sample_rate_hz(rec, o.rate_hz, [&](const std::string& w) {
         bar.clear();
-        std::fprintf(stderr, "clino noise: warning: %s\n", w.c_str());
+        warn(w);
     });
     const std::size_t n = rec.samples();
     if (n < host::kMinNoiseSamples)
@@ -182,8 +186,7 @@ void run(const NoiseCommand& o) {
     if (plot)
         host::plot_noise_report(format == host::NoiseFormat::kJson ? text : host::format_noise_json(results, ctx),
                                 *plot);
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
+    print(text);
     if (plot) plot->commit();
 }
 
@@ -197,18 +200,31 @@ void register_noise(CLI::App& app) {
     cmd->add_option("--format", o->format, "table (default), csv or json")->type_name("FMT");
     cmd->add_option("--plot", o->plot, "also draw ADEV and PSD per channel into this .png, .svg or .pdf (needs matplotlib)")
         ->type_name("FILE.png");
-    cmd->add_option("--rate", o->rate_hz, "sample rate (default: 1 / the median time step)")->type_name("HZ");
-    cmd->add_option("--taus", o->taus, "number of log-spaced tau values (default 100)")->type_name("N");
-    cmd->add_option("--tau-min", o->tau_min_s, "shortest tau (default: one sample)")->type_name("S");
-    cmd->add_option("--tau-max", o->tau_max_s, "longest tau (default and limit: (N-1)/2 samples)")->type_name("S");
+    cmd->add_option("--rate", o->rate_hz, "sample rate (default: 1 / the median time step)")
+        ->type_name("HZ")
+        ->check(finite_number());
+    cmd->add_option("--taus", o->taus, "number of log-spaced tau values (default 100)")
+        ->type_name("N")
+        ->check(non_negative_integer());
+    cmd->add_option("--tau-min", o->tau_min_s, "shortest tau (default: one sample)")
+        ->type_name("S")
+        ->check(finite_number());
+    cmd->add_option("--tau-max", o->tau_max_s, "longest tau (default and limit: (N-1)/2 samples)")
+        ->type_name("S")
+        ->check(finite_number());
     cmd->add_option("--confidence", o->confidence, "two-sided confidence of the intervals (default 0.95)")
-        ->type_name("C");
+        ->type_name("C")
+        ->check(finite_number());
     cmd->add_option("--band", o->band_hz, "noise-density band LO,HI (default 1 Hz to 0.4 x the rate)")
         ->delimiter(',')
-        ->type_name("LO,HI");
+        ->type_name("LO,HI")
+        ->check(finite_number());
     cmd->add_option("--segment", o->segment, "Welch segment length, a power of two (default: about 10 s)")
-        ->type_name("N");
-    cmd->add_option("--threads", o->threads, "worker threads (default 0: one per core)")->type_name("N");
+        ->type_name("N")
+        ->check(non_negative_integer());
+    cmd->add_option("--threads", o->threads, "worker threads (default 0: one per core)")
+        ->type_name("N")
+        ->check(non_negative_integer());
     add_column_options(*cmd, o->columns, true);
     cmd->callback([o] { run(*o); });
 }

@@ -13,11 +13,14 @@
 #include <vector>
 
 #include "clino/host/errors.hpp"
+#include "clino/host/io/command_files.hpp"
+#include "clino/host/sensors/sensor_database.hpp"
 #include "clino/host/sim/profiles.hpp"
 #include "clino/host/sim/sensor_lookup.hpp"
 #include "clino/host/sim/simulate_csv.hpp"
 #include "commands.hpp"
 #include "flag_numbers.hpp"
+#include "messages.hpp"
 
 namespace clino::app {
 
@@ -242,15 +245,19 @@ void register_simulate(CLI::App& app) {
             return;
         }
         apply(*f);
+        host::CommandFiles()
+            .reads("--sensor", host::names_part_file(f->options.sensor) ? f->options.sensor : "")
+            .writes("-o", f->options.output)
+            .check();
         const host::sim::SimulateSummary s = host::sim::run_simulate(f->options);
-        for (const std::string& w : s.warnings) std::fprintf(stderr, "clino: warning: %s\n", w.c_str());
+        for (const std::string& w : s.warnings) warn(w);
         if (f->verbose) {
             std::string missing;
             for (const std::string& m : s.missing) missing += (missing.empty() ? "" : ", ") + m;
-            std::fprintf(stderr, "clino: %ld rows at %.6g Hz (%d internal steps per sample), %s\n", s.rows, s.odr_hz,
-                         s.oversampling, s.sensor_description.c_str());
-            for (const std::string& note : s.notes) std::fprintf(stderr, "clino: note: %s\n", note.c_str());
-            if (!missing.empty()) std::fprintf(stderr, "clino: not simulated (no figure): %s\n", missing.c_str());
+            say(fmt::format("{} rows at {:.6g} Hz ({} internal steps per sample), {}", s.rows, s.odr_hz,
+                            s.oversampling, s.sensor_description));
+            for (const std::string& note : s.notes) say("note: " + note);
+            if (!missing.empty()) say("not simulated (no figure): " + missing);
         }
     });
 }

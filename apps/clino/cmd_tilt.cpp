@@ -3,10 +3,12 @@
 #include <memory>
 
 #include "clino/host/calib/calibration_json.hpp"
-#include "clino/host/io/output_file.hpp"
+#include "clino/host/io/command_files.hpp"
 #include "clino/host/tilt/tilt_csv.hpp"
 #include "column_options.hpp"
 #include "commands.hpp"
+#include "flag_numbers.hpp"
+#include "messages.hpp"
 
 namespace clino::app {
 
@@ -61,11 +63,13 @@ void register_tilt(CLI::App& app) {
                               ->type_name("N");
     CLI::Option* lowpass =
         cmd->add_option("--lowpass", opts->lowpass_hz, "first-order low-pass filter with this cut-off instead")
-            ->type_name("HZ");
+            ->type_name("HZ")
+            ->check(finite_number());
     window->excludes(lowpass);
     cmd->add_option("--odr", opts->odr_hz,
                     "sample rate (default: 1 / the median time step of the first 4096 rows)")
-        ->type_name("HZ");
+        ->type_name("HZ")
+        ->check(finite_number());
     cmd->add_option("--orientation", opts->orientation,
                     "mounting, sensor to device frame: where sensor x, y, z point as e/w/n/s/u/d letters "
                     "(enu = as is, seu, ...) or signed axes feeding device x, y, z (+y-x+z)")
@@ -73,19 +77,23 @@ void register_tilt(CLI::App& app) {
     cmd->add_option("--zero-first", opts->zero_first_s,
                     "tare: the mean of the first S seconds of valid samples (round(S x rate) samples) becomes "
                     "zero; angles from then on are relative (flag 32)")
-        ->type_name("S");
+        ->type_name("S")
+        ->check(finite_number());
     cmd->add_option("--axes", opts->columns.acc_axes, "2 or 3: force the axis count (2 ignores acc_z)")
         ->check(CLI::IsMember({2, 3}))
         ->type_name("N");
     cmd->add_option("--full-scale", opts->full_scale_g,
                     "sensor full scale; an axis at 98 % of it sets flag 2 (default 0: no check)")
-        ->type_name("G");
+        ->type_name("G")
+        ->check(finite_number());
     cmd->add_option("--motion-g", opts->motion_magnitude_g,
                     "three axes: flag 4 when | |a| - 1 g | exceeds this (default 0.05; 0 off)")
-        ->type_name("G");
+        ->type_name("G")
+        ->check(finite_number());
     cmd->add_option("--motion-std-g", opts->motion_std_g,
                     "flag 4 when the scatter over 0.2 s exceeds this (default 0.005; 0 off)")
-        ->type_name("G");
+        ->type_name("G")
+        ->check(finite_number());
     cmd->add_option("--cal", *cal_file, "calibration file from `clino calibrate` (offset, matrix, temperature model, "
                                         "alignment, zero reference), applied to every sample")
         ->type_name("FILE");
@@ -95,14 +103,14 @@ void register_tilt(CLI::App& app) {
     add_column_options(*cmd, opts->columns, false);
 
     cmd->callback([opts, verbose, lowpass, cal_file] {
+        host::CommandFiles().reads("input", opts->input).reads("--cal", *cal_file).writes("-o", opts->output).check();
         if (lowpass->count() > 0) opts->filter = FilterKind::kLowPass;
         if (!cal_file->empty()) {
-            host::refuse_overwriting_input(*cal_file, opts->output);
             const host::calib::Calibration c = host::calib::read_calibration_file(*cal_file);
             opts->calibration = c.model;
             opts->calibration_axes = c.axes;
         }
-        opts->warn = [](const std::string& w) { std::fprintf(stderr, "clino: warning: %s\n", w.c_str()); };
+        opts->warn = warn;
         const host::TiltCsvSummary s = host::run_tilt_csv(*opts);
         if (*verbose)
             std::fprintf(stderr, "clino: %ld rows (%ld invalid), %d axes, %.6g Hz%s%s\n", s.rows, s.invalid_rows,

@@ -17,6 +17,28 @@ double flag_number(const std::string& flag, const std::string& text) {
     return v;
 }
 
+CLI::Validator finite_number() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            errno = 0;
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
+                return "expected a finite number, got '" + text + "'";
+            return {};
+        },
+        "NUMBER");
+}
+
+CLI::Validator non_negative_integer() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? std::string() : "expected a non-negative integer, got '" + text + "'";
+        },
+        "N");
+}
+
 long flag_integer(const std::string& flag, const std::string& text) {
     errno = 0;
     char* end = nullptr;

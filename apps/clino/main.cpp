@@ -5,10 +5,14 @@
 
 #include "commands.hpp"
 #include "messages.hpp"
+#include "standard_streams.hpp"
 #include "clino/host/errors.hpp"
+#include "clino/host/io/printable.hpp"
 #include "clino/version.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
     CLI::App app{"clino — precision tilt sensing with MEMS accelerometers and IMUs"};
     app.set_version_flag("--version", std::string("clino ") + clino::kVersion);
     app.require_subcommand(1);
@@ -28,8 +32,18 @@ int main(int argc, char** argv) {
     } catch (const clino::host::InputError& e) {
         return clino::app::report(e);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "clino: %s\n", e.what());
+        std::fprintf(stderr, "clino: %s\n", clino::host::printable(e.what()).c_str());
         return 2;
     }
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    clino::app::hold_closed_standard_descriptors();
+    const int status = run(argc, argv);
+    // A report that did not reach standard output is a failure, whatever the command did.
+    const int output = clino::app::finish_standard_output(status != 0);
+    return status != 0 ? status : output;
 }

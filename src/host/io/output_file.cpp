@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include "clino/host/errors.hpp"
+#include "clino/host/io/command_files.hpp"
 
 namespace clino::host {
 
@@ -51,13 +53,14 @@ extern "C" void remove_pending_and_reraise(int sig) {
 
 void install_cleanup_handlers() {
     static const bool installed = [] {
-        for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+        for (int sig : terminating_signals()) {
             struct sigaction old {};
             ::sigaction(sig, nullptr, &old);
-            if (old.sa_handler != SIG_DFL) continue;  // ignored or handled by the embedding program
+            if ((old.sa_flags & SA_SIGINFO) != 0 || old.sa_handler != SIG_DFL)
+                continue;  // ignored or handled by the embedding program
             struct sigaction sa {};
             sa.sa_handler = remove_pending_and_reraise;
-            sigemptyset(&sa.sa_mask);
+            sigfillset(&sa.sa_mask);  // one cleanup at a time; the re-raised signal waits for the return
             ::sigaction(sig, &sa, nullptr);
         }
         return true;
@@ -83,6 +86,32 @@ int register_pending(const std::string& path) {
 void unregister_pending(int slot) {
     if (slot >= 0) g_pending[slot].state.store(kSlotFree);
 }
+
+}  // namespace
+
+const std::vector<int>& terminating_signals() {
+    static const std::vector<int> signals = [] {
+        // Every signal whose default action ends the process (signal(7)); SIGKILL and SIGSTOP
+        // cannot be caught. Faults (SIGSEGV, SIGABRT, ...) clean up too.
+        std::vector<int> s{SIGHUP,  SIGINT,  SIGQUIT,   SIGILL,  SIGTRAP, SIGABRT, SIGBUS,  SIGFPE,
+                           SIGUSR1, SIGSEGV, SIGUSR2,   SIGPIPE, SIGALRM, SIGTERM, SIGXCPU, SIGXFSZ,
+                           SIGVTALRM, SIGPROF, SIGSYS};
+#ifdef SIGSTKFLT
+        s.push_back(SIGSTKFLT);
+#endif
+#ifdef SIGIO
+        s.push_back(SIGIO);
+#endif
+#ifdef SIGPWR
+        s.push_back(SIGPWR);
+#endif
+        for (int r = SIGRTMIN; r <= SIGRTMAX; ++r) s.push_back(r);
+        return s;
+    }();
+    return signals;
+}
+
+namespace {
 
 bool stat_of(const std::string& path, int std_fd, struct stat& st) {
     return path == "-" ? ::fstat(std_fd, &st) == 0 : ::stat(path.c_str(), &st) == 0;
@@ -180,9 +209,7 @@ bool same_file(const std::string& a, const std::string& b) {
 }
 
 void refuse_overwriting_input(const std::string& input, const std::string& output, const std::string& option) {
-    if (output == "-") return;  // stdout to stdin's file cannot lose data we have not read
-    if (same_file(input, output))
-        throw UsageError(option + " '" + output + "' is the input file; write to another file");
+    CommandFiles().reads("input", input).writes(option, output).check();
 }
 
 }  // namespace clino::host

@@ -5,13 +5,16 @@
 // removed, so a failed run never leaves partial output behind and never touches an
 // existing file of that name. A replaced file keeps its permissions; through a symbolic link
 // the file it names is replaced and the link stays. A name that is not a regular file (a
-// device such as /dev/null, a FIFO) is written directly: there is nothing to replace. A command killed by SIGINT, SIGTERM, SIGHUP or SIGQUIT removes
-// its uncommitted temporary files before it dies (the handlers are installed on first use,
-// only where the signal has its default action).
+// device such as /dev/null, a FIFO) is written directly: there is nothing to replace. A command
+// ended by any signal whose default action terminates (SIGINT, SIGTERM, SIGHUP, SIGPIPE,
+// SIGXFSZ from `ulimit -f`, SIGUSR1, SIGALRM, SIGSEGV, ...: terminating_signals()) removes its
+// uncommitted temporary files before it dies of that signal (the handlers are installed on
+// first use, only where the signal has its default action); only SIGKILL can leave one behind.
 #pragma once
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace clino::host {
 
@@ -43,12 +46,16 @@ private:
     int pending_slot_ = -1;  // registration for the signal handler's cleanup
 };
 
+// The signals whose cleanup handler OutputFile installs: every one whose default action ends
+// the process, SIGKILL and SIGSTOP excepted (they cannot be caught).
+const std::vector<int>& terminating_signals();
+
 // True when both name the same existing file (same device and inode: catches other
 // spellings, symbolic and hard links). "-" stands for standard input/output.
 bool same_file(const std::string& a, const std::string& b);
 
 // Throws UsageError when `output` would replace `input`; `option` names the output in the
-// message ("-o", "--plot").
+// message ("-o", "--plot"). A CommandFiles with one read and one write (command_files.hpp).
 void refuse_overwriting_input(const std::string& input, const std::string& output,
                               const std::string& option = "-o");
 
