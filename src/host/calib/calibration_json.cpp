@@ -3,11 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "clino/host/errors.hpp"
 #include "clino/host/io/output_file.hpp"
+#include "clino/host/io/text_file.hpp"
 
 namespace clino::host::calib {
 
@@ -197,11 +196,7 @@ Calibration calibration_from_json(const std::string& text, const std::string& na
 }
 
 Calibration read_calibration_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open the calibration file");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return calibration_from_json(s.str(), path);
+    return calibration_from_json(read_text_file(path, "calibration file"), path);
 }
 
 void write_calibration_file(const Calibration& c, const std::string& path) {

@@ -3,11 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "clino/host/errors.hpp"
+#include "clino/host/io/text_file.hpp"
 
 namespace clino::host {
 
@@ -114,11 +113,10 @@ void set_fusion_param(FusionParams& p, const std::string& assignment) {
 }
 
 FusionParams load_fusion_params(const std::string& path, FusionParams p) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open the parameter file");
+    const std::string text = read_text_file(path, "parameter file");
     nlohmann::json j;
     try {
-        in >> j;
+        j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
         throw InputError(path + ": not JSON (" + e.what() + ")");
     }

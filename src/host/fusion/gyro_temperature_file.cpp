@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "clino/host/errors.hpp"
 #include "clino/host/io/output_file.hpp"
+#include "clino/host/io/text_file.hpp"
 
 namespace clino::host {
 
@@ -29,11 +29,10 @@ Vec3<double> vec3(const nlohmann::json& j, const char* key, const std::string& p
 }  // namespace
 
 GyroTemperatureModel<double> read_gyro_temperature_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open the gyro temperature file");
+    const std::string text = read_text_file(path, "gyro temperature file");
     nlohmann::json j;
     try {
-        in >> j;
+        j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
         throw InputError(path + ": not JSON (" + e.what() + ")");
     }

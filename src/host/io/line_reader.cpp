@@ -52,18 +52,27 @@ bool LineReader::next(std::string_view& line) {
         if (newline != nullptr) {
             const auto n = static_cast<std::size_t>(static_cast<const char*>(newline) - start);
             line = without_cr(start, n);
+            if (line.size() > max_line_) too_long();
             begin_ += n + 1;
             ++line_;
             return true;
         }
+        if (available > max_line_ + 1) too_long();  // + 1: room for a "\r" before the newline
         if (eof_ || !fill()) {
             if (begin_ == end_) return false;
             line = without_cr(buffer_.data() + begin_, end_ - begin_);
+            if (line.size() > max_line_) too_long();
             begin_ = end_;
             ++line_;
             return true;
         }
     }
+}
+
+void LineReader::too_long() const {
+    throw InputError(name_, line_ + 1,
+                     "line longer than " + std::to_string(max_line_) +
+                         " bytes, the limit of a line (not a text CSV file?)");
 }
 
 bool LineReader::fill() {

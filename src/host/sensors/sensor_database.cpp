@@ -4,12 +4,11 @@
 #include <cctype>
 #include <cstdlib>
 #include <dirent.h>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "clino/host/errors.hpp"
 #include "clino/host/io/installed_data.hpp"
+#include "clino/host/io/text_file.hpp"
 
 namespace clino::host {
 
@@ -106,13 +105,10 @@ bool names_part_file(const std::string& name) {
 }
 
 SensorPart SensorDatabase::load_part_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open the sensor file");
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::string text = read_text_file(path, "sensor file");
     json doc;
     try {
-        doc = json::parse(text.str());
+        doc = json::parse(text);
     } catch (const json::exception& e) {
         // A syntax error or a number beyond double (1e309: out_of_range); nlohmann's message
         // carries the byte offset of the first error.
