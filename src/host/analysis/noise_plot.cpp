@@ -23,14 +23,6 @@ std::string env_or(const char* name, const std::string& fallback) {
     return v != nullptr && *v != '\0' ? std::string(v) : fallback;
 }
 
-// Removes the temporary report however the plot ends.
-struct TempFile {
-    std::string path;
-    ~TempFile() {
-        if (!path.empty()) std::remove(path.c_str());
-    }
-};
-
 }  // namespace
 
 std::string plot_format_of(const std::string& path) {
@@ -49,24 +41,18 @@ void plot_noise_report(const std::string& report_json, const OutputFile& plot) {
     if (access(script.c_str(), R_OK) != 0)
         throw std::runtime_error("--plot: the plotting script " + script + " is missing (set CLINO_PYTHON_DIR)");
 
-    std::string tmpl = env_or("TMPDIR", "/tmp") + "/clino-noise-XXXXXX";
-    std::vector<char> name(tmpl.begin(), tmpl.end());
-    name.push_back('\0');
-    const int fd = mkstemp(name.data());
-    if (fd < 0) throw std::runtime_error("--plot: cannot create a temporary file in " + env_or("TMPDIR", "/tmp"));
-    TempFile temp{name.data()};
-    std::FILE* f = fdopen(fd, "w");
-    if (f == nullptr) {
-        close(fd);
-        throw std::runtime_error("--plot: cannot write the temporary report");
-    }
-    const bool written = std::fwrite(report_json.data(), 1, report_json.size(), f) == report_json.size();
-    if (std::fclose(f) != 0 || !written) throw std::runtime_error("--plot: cannot write the temporary report");
+    // The report for the script: an OutputFile in TMPDIR that is never committed, so its
+    // temporary file (the path the script reads) goes on every exit, signals included.
+    const std::string folder = env_or("TMPDIR", "/tmp");
+    OutputFile report(folder + "/clino-noise-" + std::to_string(::getpid()) + ".json");
+    if (report.temp_path().empty())  // the name is a device or FIFO: there is no file to hand over
+        throw std::runtime_error("--plot: cannot create a temporary file in " + folder);
+    report.write(report_json.data(), report_json.size());
 
     // posix_spawn with an argument vector: no shell, so no quoting of file names.
     // A regular file is drawn into its temporary file; a FIFO or device is written as it is.
     const std::string& draw_into = plot.temp_path().empty() ? png_path : plot.temp_path();
-    std::vector<std::string> args{python, script, temp.path, draw_into, plot_format_of(png_path)};
+    std::vector<std::string> args{python, script, report.temp_path(), draw_into, plot_format_of(png_path)};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

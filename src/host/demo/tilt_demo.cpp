@@ -1,5 +1,7 @@
 #include "clino/host/demo/tilt_demo.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "clino/host/budget/budget.hpp"
@@ -58,6 +60,14 @@ double wrap_deg(double a) { return a - 360.0 * std::round(a / 360.0); }  // to [
 
 TiltDemoReport run_tilt_demo(const TiltDemoConfig& c) {
     if (!(c.sensor.odr_hz > 0)) throw UsageError("the sample rate must be positive");
+    const double samples = c.motion.duration_s() * c.sensor.odr_hz;
+    if (!(samples <= kMaxDemoSamples))
+        throw UsageError(fmt::format("--odr {:g} Hz over the demo's {:g} s is {:.3g} samples; clino demo simulates at "
+                                     "most {:.0e} (--odr up to {:.0f} Hz)",
+                                     c.sensor.odr_hz, c.motion.duration_s(), samples, kMaxDemoSamples,
+                                     std::floor(kMaxDemoSamples / c.motion.duration_s())));
+    if (c.table_rows < 1 || c.table_rows > kMaxDemoTableRows)
+        throw UsageError(fmt::format("--rows: expected 1..{}", kMaxDemoTableRows));
     StaticInclinometerParams<double> p{};
     p.axes = c.sensor.axes == 2 ? 2 : 3;
     p.sample_rate_hz = c.sensor.odr_hz;

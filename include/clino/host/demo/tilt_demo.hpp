@@ -66,6 +66,14 @@ struct TiltDemoReport {
     double rest_theta_rms_deg = 0, rest_plane_rms_deg = 0;
 };
 
+// The most samples one demo simulates: 1e7, 23 h at the default 50 Hz, --odr up to about
+// 83 kHz on the default motion; a mistyped rate (1e9) is refused at once rather than run for
+// hours. The table holds at most kMaxDemoTableRows rows.
+inline constexpr double kMaxDemoSamples = 1e7;
+inline constexpr int kMaxDemoTableRows = 100000;
+
+// Throws UsageError before anything runs when the sample count exceeds kMaxDemoSamples or the
+// table rows are outside 1..kMaxDemoTableRows.
 TiltDemoReport run_tilt_demo(const TiltDemoConfig& config);
 
 }  // namespace clino::host
