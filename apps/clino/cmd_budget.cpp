@@ -176,19 +176,19 @@ void register_budget(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "Monte Carlo seed (default 1)")->check(non_negative_integer());
     cmd->add_option("--factory-residual", o->calibration.factory_residual_fraction,
                     "fraction of sensitivity, zero-g, cross-axis, misalignment left by factory calibration (default 0)")
+        ->check(finite_number())
         ->check(CLI::Range(0.0, 1.0))
-        ->type_name("F")
-        ->check(finite_number());
+        ->type_name("F");
     cmd->add_option("--temp-residual", o->calibration.temperature_residual_fraction,
                     "fraction of the temperature terms left by temperature compensation (default 0.1)")
+        ->check(finite_number())
         ->check(CLI::Range(0.0, 1.0))
-        ->type_name("F")
-        ->check(finite_number());
+        ->type_name("F");
     cmd->add_option("--runtime-residual", o->calibration.runtime_residual_fraction,
                     "fraction of the life terms left by runtime calibration (default 0.1)")
+        ->check(finite_number())
         ->check(CLI::Range(0.0, 1.0))
-        ->type_name("F")
-        ->check(finite_number());
+        ->type_name("F");
     cmd->callback([o]() { run(*o); });
 }
 

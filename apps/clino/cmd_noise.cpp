@@ -111,10 +111,10 @@ void run(const NoiseCommand& o) {
 
     // The figure's name is checked, and its folder opened, before the analysis starts, so a
     // mistyped --plot costs nothing; the figure appears only once it is drawn completely.
+    if (!o.plot.empty()) host::plot_format_of(o.plot);
     host::CommandFiles().reads("input", o.input).writes("--plot", o.plot).writes("standard output", "-").check();
     std::unique_ptr<host::OutputFile> plot;
     if (!o.plot.empty()) {
-        host::plot_format_of(o.plot);
         plot = std::make_unique<host::OutputFile>(o.plot);
     }
 

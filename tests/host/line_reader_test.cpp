@@ -67,4 +67,41 @@ TEST(LineReader, DashIsStandardInput) {
     ::close(fd);
 }
 
+// The line limit: a line of exactly the limit (with or without "\r\n") is read, one byte
+// more is refused with the number of the line, wherever it ends.
+TEST(LineReader, ALineLongerThanTheLimitIsRefusedWithItsNumber) {
+    const std::string full(64, 'x');
+    for (const std::size_t buffer : {std::size_t{16}, std::size_t{1024}}) {
+        SCOPED_TRACE(buffer);
+        const int ok = pipe_with("h\n" + full + "\r\n" + full);
+        LineReader r(ok, "pipe", buffer);
+        r.set_max_line_bytes(64);
+        EXPECT_EQ(all_lines(r), (std::vector<std::string>{"h", full, full}));
+        ::close(ok);
+        for (const std::string& tail : {std::string("\n"), std::string("\r\n"), std::string()}) {
+            const int bad = pipe_with("h\n" + full + "\n" + full + "y" + tail + "z\n");
+            LineReader b(bad, "pipe", buffer);
+            b.set_max_line_bytes(64);
+            std::string_view line;
+            ASSERT_TRUE(b.next(line));
+            ASSERT_TRUE(b.next(line));
+            try {
+                b.next(line);
+                ADD_FAILURE() << "a 65-byte line was accepted";
+            } catch (const clino::host::InputError& e) {
+                EXPECT_EQ(std::string(e.what()), "pipe:3: line longer than 64 bytes, the limit of a line (not a text CSV file?)");
+            }
+            ::close(bad);
+        }
+    }
+}
+
+// /dev/zero is one endless line of NUL bytes: the default limit (1 MiB) stops it at once.
+TEST(LineReader, AnEndlessLineStopsAtTheDefaultLimit) {
+    LineReader r("/dev/zero");
+    EXPECT_EQ(r.max_line_bytes(), std::size_t{1} << 20);
+    std::string_view line;
+    EXPECT_THROW(r.next(line), clino::host::InputError);
+}
+
 }  // namespace

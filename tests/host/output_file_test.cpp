@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 #include <dirent.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <fcntl.h>
 
+#include <algorithm>
 #include <csignal>
+#include <vector>
 
 #include <fstream>
 #include <sstream>
@@ -187,6 +190,40 @@ TEST(OutputFile, KilledWriterLeavesNothingBehind) {
         EXPECT_EQ(WTERMSIG(status), sig);
         EXPECT_EQ(entries(dir), 1) << "only the anchor file may remain (signal " << sig << ")";
         EXPECT_NE(::access(anchor.path.c_str(), F_OK), -1);
+    }
+}
+
+// Every signal whose default action ends the process removes the temporary files too (SIGPIPE
+// from a closed pipe, SIGXFSZ from `ulimit -f`, SIGUSR1, SIGALRM, faults, real-time signals).
+// The list is checked against signal(7) here, independently of the library's.
+TEST(OutputFile, EveryTerminatingSignalLeavesNothingBehind) {
+    std::vector<int> expected{SIGHUP,  SIGINT,  SIGQUIT, SIGILL,  SIGTRAP, SIGABRT,   SIGBUS,  SIGFPE,
+                              SIGUSR1, SIGSEGV, SIGUSR2, SIGPIPE, SIGALRM, SIGTERM,   SIGXCPU, SIGXFSZ,
+                              SIGVTALRM, SIGPROF, SIGSYS, SIGSTKFLT, SIGIO, SIGPWR, SIGRTMIN, SIGRTMAX};
+    const std::vector<int>& handled = terminating_signals();
+    for (int sig : expected)
+        EXPECT_NE(std::find(handled.begin(), handled.end(), sig), handled.end()) << "signal " << sig << " not handled";
+    for (int sig : handled) {
+        struct sigaction now {};
+        ::sigaction(sig, nullptr, &now);
+        if (now.sa_handler != SIG_DFL) continue;  // ignored or taken by this test process: left alone by design
+        TempFile anchor("x");
+        const std::string dir = anchor.path.substr(0, anchor.path.rfind('/'));
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            const struct rlimit no_core {0, 0};
+            ::setrlimit(RLIMIT_CORE, &no_core);  // SIGSEGV, SIGABRT, ... would dump core
+            OutputFile f(dir + "/out.csv");
+            f.write("a,b\n", 4);
+            ::kill(::getpid(), sig);
+            ::_exit(0);
+        }
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        ASSERT_TRUE(WIFSIGNALED(status)) << "signal " << sig;
+        EXPECT_EQ(WTERMSIG(status), sig);
+        EXPECT_EQ(entries(dir), 1) << "a temporary file remains after signal " << sig;
     }
 }
 
