@@ -15,6 +15,7 @@
 #include "clino/host/errors.hpp"
 #include "clino/host/io/command_files.hpp"
 #include "clino/host/io/output_file.hpp"
+#include "clino/host/io/printable.hpp"
 #include "column_options.hpp"
 #include "commands.hpp"
 #include "flag_numbers.hpp"
@@ -167,7 +168,7 @@ void run(const NoiseCommand& o) {
     for (const host::NoiseRecording::Column& c : rec.columns) {
         try {
             results.push_back(host::analyse_channel(c.name, c.quantity, c.values, rate_hz, opt, [&](double f) {
-                if (show) bar.show("noise: " + c.name, f);
+                if (show) bar.show("noise: " + host::printable(c.name), f);
             }));
         } catch (const std::invalid_argument& e) {
             bar.clear();

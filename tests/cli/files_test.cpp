@@ -75,6 +75,7 @@ const Collision kCollisions[] = {
     {"tilt in.csv --cal cal.json -o cal.json", "-o 'cal.json' is the --cal file; write to another file"},
     {"tilt in.csv >> in.csv", "-o (standard output) is the input file 'in.csv'; write to another file"},
     {"tilt in.csv --cal cal.json >> cal.json", "-o (standard output) is the --cal file 'cal.json'; write to another file"},
+    {"tilt - < in.csv >> in.csv", "-o (standard output) is the input file (standard input); write to another file"},
     // fuse: input, --params, --cal, --gyro-tempco x -o, --save-gyro-tempco, standard output
     {"fuse in.csv -o in.csv", "-o 'in.csv' is the input file; write to another file"},
     {"fuse - -o in.csv < in.csv", "-o 'in.csv' is the input file (standard input); write to another file"},
@@ -94,6 +95,7 @@ const Collision kCollisions[] = {
     {"fuse in.csv --gyro-tempco g.json --save-gyro-tempco g.json -o out.csv",
      "--save-gyro-tempco 'g.json' is the --gyro-tempco file; write to another file"},
     {"fuse in.csv >> in.csv", "-o (standard output) is the input file 'in.csv'; write to another file"},
+    {"fuse - < in.csv >> in.csv", "-o (standard output) is the input file (standard input); write to another file"},
     {"fuse in.csv --params p.json >> p.json",
      "-o (standard output) is the --params file 'p.json'; write to another file"},
     {"fuse in.csv --cal cal.json >> cal.json", "-o (standard output) is the --cal file 'cal.json'; write to another file"},
@@ -115,6 +117,8 @@ const Collision kCollisions[] = {
     {"calibrate --method zero in.csv --base cal.json -o cal.json",
      "-o 'cal.json' is the --base file; write to another file"},
     {"calibrate --method zero in.csv >> in.csv", "standard output is the input file 'in.csv'; write to another file"},
+    {"calibrate --method zero - < in.csv >> in.csv",
+     "standard output is the input file (standard input); write to another file"},
     {"calibrate --method zero in.csv --base cal.json >> cal.json",
      "standard output is the --base file 'cal.json'; write to another file"},
     {"calibrate --method zero in.csv -o out.json >> out.json",
@@ -132,6 +136,7 @@ const Collision kCollisions[] = {
     {"noise in.png --plot in.png", "--plot 'in.png' is the input file; write to another file"},
     {"noise - --plot in.png < in.png", "--plot 'in.png' is the input file (standard input); write to another file"},
     {"noise in.csv >> in.csv", "standard output is the input file 'in.csv'; write to another file"},
+    {"noise - < in.csv >> in.csv", "standard output is the input file (standard input); write to another file"},
     {"noise in.csv --plot out.png >> out.png",
      "--plot 'out.png' and standard output are the same file; write each to its own file"},
     // demo: --save x the report on standard output
