@@ -98,6 +98,7 @@ void run(const BudgetOptions& o) {
     if (host::names_part_file(o.sensor)) files.reads("--sensor", o.sensor);
     for (const std::string& name : o.compare)
         if (host::names_part_file(name)) files.reads("--compare", name);
+    files.reads_folder("sensor database", host::default_sensor_dir(), ".json");
     files.writes("standard output", "-").check();
     const hb::FigureSet set = o.figures == "note" ? hb::FigureSet::note
                               : o.figures == "max" ? hb::FigureSet::max

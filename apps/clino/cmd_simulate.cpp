@@ -245,10 +245,11 @@ void register_simulate(CLI::App& app) {
             return;
         }
         apply(*f);
-        host::CommandFiles()
-            .reads("--sensor", host::names_part_file(f->options.sensor) ? f->options.sensor : "")
-            .writes("-o", f->options.output)
-            .check();
+        host::CommandFiles files;
+        const std::string& sensor = f->options.sensor;
+        if (host::names_part_file(sensor)) files.reads("--sensor", sensor);
+        else if (sensor != "ideal") files.reads_folder("sensor database", host::default_sensor_dir(), ".json");
+        files.writes("-o", f->options.output).check();
         const host::sim::SimulateSummary s = host::sim::run_simulate(f->options);
         for (const std::string& w : s.warnings) warn(w);
         if (f->verbose) {

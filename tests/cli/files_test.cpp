@@ -157,6 +157,27 @@ TEST(Files, EveryOutputThatIsAnInputOrAnotherOutputIsRefusedBeforeAnythingIsWrit
     }
 }
 
+// The sensor database is read by `simulate --sensor NAME` and by `budget`: its files are inputs.
+TEST(Files, TheSensorDatabaseIsNeverOverwritten) {
+    Folder f;
+    ASSERT_EQ(::mkdir((f.dir + "/db").c_str(), 0755), 0);
+    const std::string part = read_file(kData + "/../../../data/sensors/iis2iclx.json");
+    ASSERT_FALSE(part.empty());
+    write_file(f.dir + "/db/iis2iclx.json", part);
+    const std::string env = "CLINO_SENSOR_DIR=db ";
+    const Shell sim = sh(f.dir, "simulate --sensor iis2iclx --duration 1 -o db/iis2iclx.json", env);
+    EXPECT_EQ(sim.status, 2);
+    EXPECT_EQ(sim.err, "clino: -o 'db/iis2iclx.json' is the sensor database file; write to another file\n");
+    const Shell budget = sh(f.dir, "budget --sensor IIS2ICLX >> db/iis2iclx.json", env);
+    EXPECT_EQ(budget.status, 2);
+    EXPECT_EQ(budget.err,
+              "clino: standard output is the sensor database file 'db/iis2iclx.json'; write to another file\n");
+    EXPECT_EQ(read_file(f.dir + "/db/iis2iclx.json"), part);
+    EXPECT_EQ(sh(f.dir, "simulate --sensor iis2iclx --duration 1 -o sim.csv", env).status, 0);
+    ::unlink((f.dir + "/db/iis2iclx.json").c_str());
+    ::rmdir((f.dir + "/db").c_str());
+}
+
 // The checks refuse only collisions: devices may be shared, and the help's own examples run.
 TEST(Files, DistinctOutputsAndSharedDevicesAreAccepted) {
     Folder f;

@@ -1,5 +1,6 @@
 #include "clino/host/io/command_files.hpp"
 
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -70,6 +71,19 @@ std::string output_name(const std::string& role, const std::string& path) {
 
 CommandFiles& CommandFiles::reads(const std::string& role, const std::string& path) {
     if (!path.empty()) reads_.push_back({role, path});
+    return *this;
+}
+
+CommandFiles& CommandFiles::reads_folder(const std::string& role, const std::string& folder,
+                                         const std::string& suffix) {
+    if (DIR* d = ::opendir(folder.c_str())) {
+        while (const dirent* e = ::readdir(d)) {
+            const std::string name = e->d_name;
+            if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+                reads_.push_back({role, folder + "/" + name});
+        }
+        ::closedir(d);
+    }
     return *this;
 }
 

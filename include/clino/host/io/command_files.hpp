@@ -21,6 +21,9 @@ public:
     // (the option was not given) is ignored. Both return *this for chaining.
     CommandFiles& reads(const std::string& role, const std::string& path);
     CommandFiles& writes(const std::string& role, const std::string& path);
+    // Every file in `folder` whose name ends in `suffix` is read (the sensor database); a
+    // folder that cannot be listed adds nothing (the reader reports it).
+    CommandFiles& reads_folder(const std::string& role, const std::string& folder, const std::string& suffix);
 
     // Throws UsageError, naming both files, at the first output that is an input or another
     // output, e.g. "-o 'p.json' is the --params file; write to another file".
