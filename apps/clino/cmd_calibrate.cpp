@@ -12,6 +12,7 @@
 #include "clino/host/errors.hpp"
 
 #include "clino/host/calib/calibrate_command.hpp"
+#include "clino/host/calib/calibration_json.hpp"
 #include "clino/host/io/command_files.hpp"
 #include "column_options.hpp"
 #include "commands.hpp"
@@ -159,11 +160,18 @@ void register_calibrate(CLI::App& app) {
         if (!flags->quiet && o.output != "-") files.writes("standard output", "-");  // the report
         files.check();
         o.fit.warn = warn;
+        // The file is written after the report has reached standard output: a report that
+        // cannot be written fails the command before it leaves a calibration behind.
+        const std::string output = o.output;
+        o.output.clear();
         const host::calib::CalibrateOutcome out = host::calib::run_calibrate(o);
-        if (flags->quiet) return;
-        // The report goes where the calibration file does not.
-        if (o.output == "-") std::fputs(out.report.c_str(), stderr);
-        else print(out.report);
+        o.output = output;
+        if (!flags->quiet) {
+            // The report goes where the calibration file does not.
+            if (output == "-") std::fputs(out.report.c_str(), stderr);
+            else print(out.report);
+        }
+        if (!output.empty()) host::calib::write_calibration_file(out.result.calibration, output);
     });
 }
 

@@ -208,6 +208,15 @@ TEST(Files, AFullOrClosedStandardOutputIsAnError) {
     }
 }
 
+// The calibration file appears only after its report has been written.
+TEST(Files, ACalibrationWhoseReportIsLostIsNotWritten) {
+    Folder f;
+    EXPECT_EQ(sh(f.dir, "calibrate --method zero in.csv -o zero.json > /dev/full").status, 2);
+    EXPECT_FALSE(exists(f.dir + "/zero.json"));
+    EXPECT_EQ(sh(f.dir, "calibrate --method zero in.csv -o zero.json").status, 0);
+    EXPECT_TRUE(exists(f.dir + "/zero.json"));
+}
+
 // With standard output closed, a file the command opens must not take its descriptor: the
 // CSV would go into it.
 TEST(Files, AClosedStandardOutputIsNeverReusedForAFile) {
