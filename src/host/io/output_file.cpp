@@ -123,6 +123,7 @@ OutputFile::OutputFile(const std::string& path) {
     if (path == "-") {
         fd_ = 1;
         name_ = "<stdout>";
+        standard_ = true;
         return;
     }
     name_ = path;
@@ -170,7 +171,8 @@ void OutputFile::write(const char* data, std::size_t n) {
         const ssize_t w = ::write(fd_, data, n);
         if (w < 0) {
             if (errno == EINTR) continue;
-            throw InputError("cannot write '" + name_ + "': " + std::strerror(errno));
+            throw InputError("cannot write " + (standard_ ? std::string("standard output") : "'" + name_ + "'") +
+                             ": " + std::strerror(errno));
         }
         data += w;
         n -= static_cast<std::size_t>(w);

@@ -42,6 +42,7 @@ private:
     std::string name_;       // the target path, or "<stdout>"
     std::string temp_path_;  // empty for standard output, a device or a FIFO
     std::string target_path_;  // what commit() renames onto: the name, or where its link points
+    bool standard_ = false;  // "-": messages say "standard output"
     bool committed_ = false;
     int pending_slot_ = -1;  // registration for the signal handler's cleanup
 };
