@@ -18,13 +18,13 @@ TEST(Ranking, OrdersByCalibrationThenTotal) {
     const auto parts = fixture::database();
     const auto ranked = cb::rank_for_requirement(parts, 0.5, cb::Criterion::worst_case, {});
     ASSERT_EQ(ranked.size(), parts.size());
-    // Meeting parts come first, complete ones before incomplete ones, and within each group
-    // least calibration first, then by total.
+    // Meeting parts come first, least calibration first, then by total; a part that cannot
+    // be assessed never meets and follows every assessed part.
     for (std::size_t i = 1; i < ranked.size(); ++i) {
         const cb::Ranked& a = ranked[i - 1];
         const cb::Ranked& b = ranked[i];
-        EXPECT_FALSE(a.meets && b.meets && !a.complete && b.complete);
-        if (a.meets && b.meets && a.complete == b.complete) {
+        EXPECT_FALSE(!a.complete && b.complete && b.reason.empty()) << a.part << " before " << b.part;
+        if (a.meets && b.meets) {
             EXPECT_LE(int(a.needs), int(b.needs));
             if (a.needs == b.needs) {
                 EXPECT_LE(a.total_deg, b.total_deg);
@@ -50,8 +50,9 @@ TEST(Ranking, SaysWhichCalibrationEachNeeds) {
                 int first = -1;
                 for (int s = 0; s < cb::kCalStepCount; ++s)
                     if (first < 0 && b.totals[std::size_t(s)].worst_deg <= req) first = s;
-                EXPECT_EQ(r.meets, first >= 0) << r.part << " " << req;
-                if (first >= 0) {
+                // A part without a required figure is never said to meet (assessment_test.cpp).
+                EXPECT_EQ(r.meets, first >= 0 && r.complete) << r.part << " " << req;
+                if (r.meets) {
                     EXPECT_EQ(int(r.needs), first) << r.part << " " << req;
                 }
             }
@@ -84,13 +85,17 @@ TEST(Ranking, FlagsIncompleteAndInapplicableParts) {
                       "IIS2ICLX").reason.empty());
 }
 
-TEST(Ranking, IncompletePartsRankBehindCompleteOnes) {
-    // SPARSE has only offset and noise: its total is small because terms are missing.
+TEST(Ranking, IncompletePartsAreNotAssessedAndFollowTheAssessedOnes) {
+    // SPARSE has only offset and noise: its partial total is small because terms are missing,
+    // so it meets nothing and comes after every assessed part.
     const auto ranked = cb::rank_for_requirement(fixture::database(), 0.5, cb::Criterion::worst_case, {});
     const cb::Ranked& sparse = find(ranked, "SPARSE");
     EXPECT_FALSE(sparse.complete);
-    EXPECT_TRUE(sparse.meets);
+    EXPECT_FALSE(sparse.meets);
+    EXPECT_EQ(sparse.missing_required,
+              (std::vector<cb::Source>{cb::Source::sensitivity, cb::Source::sensitivity_temp, cb::Source::zero_g_temp}));
     EXPECT_EQ(ranked[0].part, "FINE");
     EXPECT_EQ(ranked[1].part, "IIS2ICLX");
-    EXPECT_EQ(ranked[2].part, "SPARSE");
+    EXPECT_EQ(ranked[2].part, "IIS3DHHC");  // assessed, does not meet
+    EXPECT_EQ(ranked[3].part, "SPARSE");
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "clino/scalar_traits.hpp"
 
@@ -64,8 +65,11 @@ Budget compute_budget(const SensorFigures& part, const Conditions& conditions,
         Term t;
         if (!source_term(part, b.op, s, t)) {
             b.missing.push_back(s);
+            if (std::find(std::begin(kRequiredSources), std::end(kRequiredSources), s) != std::end(kRequiredSources))
+                b.missing_required.push_back(s);
             continue;
         }
+        t.verified = std::find(part.unverified.begin(), part.unverified.end(), s) == part.unverified.end();
         for (CalStep step : kAllCalSteps) {
             const double f = residual_factor(calibration, s, step);
             TermValue& v = t.by_step[std::size_t(step)];
@@ -88,6 +92,14 @@ Budget compute_budget(const SensorFigures& part, const Conditions& conditions,
         tot.rss_deg = std::sqrt(sum_sq);
     }
     return b;
+}
+
+std::string cannot_assess_text(const Budget& budget) {
+    if (budget.assessed()) return {};
+    std::string s = "cannot be assessed (missing:";
+    for (std::size_t i = 0; i < budget.missing_required.size(); ++i)
+        s += (i == 0 ? " " : ", ") + std::string(source_label(budget.missing_required[i]));
+    return s + ")";
 }
 
 }  // namespace clino::host::budget

@@ -49,28 +49,45 @@ struct Reader {
     FigureSet set;
     SensorFigures& out;
 
-    // The figure's value for the budget, or nothing; notes how it was read.
+    // The figure's value for the budget, or nothing; notes how it was read, and lists the
+    // line as unverified when the value taken is not verified against the datasheet.
     std::optional<double> take(const char* key, const char* label, Source source) {
         const SensorFigure* f = part.acc(key);
         if (f == nullptr) return std::nullopt;
+        bool verified = f->source.verified;
+        const std::optional<double> v = value(*f, label, source, verified);
+        if (v && !verified) mark_unverified(source);
+        return v;
+    }
+
+    void mark_unverified(Source source) {
+        for (Source s : out.unverified)
+            if (s == source) return;
+        out.unverified.push_back(source);
+    }
+
+private:
+    std::optional<double> value(const SensorFigure& f, const char* label, Source source, bool& verified) {
         if (set == FigureSet::max) {
-            if (f->max) return f->max;
-            if (f->typ) out.typ_in_place_of_max.push_back(source);
-            return f->typ;
+            if (f.max) return f.max;
+            if (f.typ) out.typ_in_place_of_max.push_back(source);
+            return f.typ;
         }
         if (set == FigureSet::note) {
-            const std::optional<double> n = f->note_table1 ? f->note_table1 : f->note_table2;
+            const std::optional<double> n = f.note_table1 ? f.note_table1 : f.note_table2;
             if (n) {
-                if (f->typ && *f->typ != *n)
+                if (f.typ && *f.typ != *n)
                     out.caveats.push_back(fmt::format("{}: the note's {:g}, not the datasheet's typ {:g}",
-                                                      label, *n, *f->typ));
+                                                      label, *n, *f.typ));
+                // The note's value is the datasheet's only where it equals a verified typ.
+                verified = verified && f.typ && *f.typ == *n;
                 return n;
             }
         }
-        if (f->typ) return f->typ;
-        if (f->max) {
-            out.caveats.push_back(fmt::format("{}: max {:g} used as typ (no typ given)", label, *f->max));
-            return f->max;
+        if (f.typ) return f.typ;
+        if (f.max) {
+            out.caveats.push_back(fmt::format("{}: max {:g} used as typ (no typ given)", label, *f.max));
+            return f.max;
         }
         return std::nullopt;
     }
@@ -104,6 +121,7 @@ SensorFigures to_budget_figures(const SensorPart& part, FigureSet set) {
     const SensorFigure* bw = part.acc("bandwidth_hz");
     if (!s.noise_density_ug_per_sqrt_hz && rms && bw && rms->nominal() && bw->nominal() && *bw->nominal() > 0.0) {
         s.noise_density_ug_per_sqrt_hz = *rms->nominal() * 1e3 / std::sqrt(1.6 * *bw->nominal());
+        if (!rms->source.verified || !bw->source.verified) r.mark_unverified(Source::noise);
         s.caveats.push_back(fmt::format(
             "noise density {:.1f} µg/√Hz = RMS / √(1.6·BW) from {:g} mg in {:g} Hz (no density given)",
             *s.noise_density_ug_per_sqrt_hz, *rms->nominal(), *bw->nominal()));
@@ -129,12 +147,22 @@ SensorFigures to_budget_figures(const SensorPart& part, FigureSet set) {
             for (double v : per_g)
                 if (v > 0.0) lsb_mg.push_back(1e3 / v);
         }
+        bool lsb_verified = fs->source.verified;
+        if (const SensorFigure* m = part.acc("sensitivity_mg_per_lsb")) lsb_verified = lsb_verified && m->source.verified;
+        else if (const SensorFigure* c = part.acc("sensitivity_lsb_per_g")) lsb_verified = lsb_verified && c->source.verified;
         if (lsb_mg.size() == ranges.size())
             for (std::size_t i = 0; i < ranges.size(); ++i)
                 if (ranges[i] == s.full_scale_g && lsb_mg[i] > 0.0) s.lsb_mg = lsb_mg[i];
+        if (s.lsb_mg && !lsb_verified) r.mark_unverified(Source::quantisation);
+        // Nonlinearity is in %FS of this range.
+        if (s.nonlinearity_pct_fs && !fs->source.verified) r.mark_unverified(Source::nonlinearity);
     } else if (s.nonlinearity_pct_fs) {
         s.caveats.push_back(fmt::format("full scale not given: {:g} g assumed", s.full_scale_g));
+        r.mark_unverified(Source::nonlinearity);
     }
+    // The calibrated nonlinearity is the same figure after the factory step.
+    for (std::size_t i = 0, n = s.unverified.size(); i < n; ++i)
+        if (s.unverified[i] == Source::nonlinearity) r.mark_unverified(Source::nonlinearity_residual);
 
     const SensorFigure* t = part.acc("operating_temp_degc");
     if (t && t->min && t->max) {

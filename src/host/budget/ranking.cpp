@@ -34,8 +34,15 @@ std::vector<Ranked> rank_for_requirement(const std::vector<SensorFigures>& parts
             continue;
         }
         r.missing = b.missing;
-        for (Source core : kCoreSources)
-            for (Source m : b.missing) r.complete = r.complete && m != core;
+        r.missing_required = b.missing_required;
+        r.complete = b.assessed();
+        for (const Term& t : b.terms)
+            if (!t.verified) r.unverified.push_back(t.source);
+        if (!r.complete) {
+            // Its partial total says nothing about the part: no verdict, no total.
+            out.push_back(r);
+            continue;
+        }
         double best = 0.0;
         for (CalStep step : kAllCalSteps) {
             const Totals& t = b.totals[std::size_t(step)];
@@ -51,7 +58,7 @@ std::vector<Ranked> rank_for_requirement(const std::vector<SensorFigures>& parts
         out.push_back(r);
     }
     auto rank_key = [](const Ranked& r) {
-        const int group = r.meets ? (r.complete ? 0 : 1) : (r.reason.empty() ? 2 : 3);
+        const int group = !r.reason.empty() ? 3 : !r.complete ? 2 : r.meets ? 0 : 1;
         return std::make_tuple(group, r.meets ? int(r.needs) : 0, r.total_deg, r.part);
     };
     std::stable_sort(out.begin(), out.end(),

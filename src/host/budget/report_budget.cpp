@@ -53,6 +53,14 @@ std::string table(const Budget& b) {
     bool any_typ = false;
     for (const Term& t : b.terms) any_typ = any_typ || t.typ_in_place_of_max;
     if (any_typ) out += "# (typ): the datasheet gives no max for this figure; its typ stands in\n";
+    bool any_unverified = false;
+    for (const Term& t : b.terms) any_unverified = any_unverified || !t.verified;
+    if (any_unverified)
+        out += "# (unverified): the sensor database does not mark this figure verified against the "
+               "vendor's datasheet (data/sensors/ gives its source)\n";
+    if (!b.assessed())
+        out += "# " + cannot_assess_text(b) + ": the lines below do not add up to the part's error, so no "
+               "total is given\n";
     constexpr std::size_t kSource = 28, kFigure = 32, kHead = kSource + kFigure;
     out += pad("", kHead) + lpad("uncalibrated", 20) + lpad("after every step", 20) + "\n";
     out += pad("source", kSource) + pad("figure", kFigure) + lpad("1σ [°]", 9) + lpad("worst [°]", 11) +
@@ -64,7 +72,7 @@ std::string table(const Budget& b) {
             const Term& t = b.terms[next++];
             const TermValue& v = t.by_step[0];
             const TermValue& c = t.by_step[last];
-            out += pad(source_label(s), kSource) + pad(t.figure + (t.typ_in_place_of_max ? " (typ)" : ""), kFigure) +
+            out += pad(source_label(s), kSource) + pad(t.figure + (t.typ_in_place_of_max ? " (typ)" : "") + (t.verified ? "" : " (unverified)"), kFigure) +
                    lpad(deg(v.sigma_deg), 9) + lpad(deg(v.worst_deg), 11) + lpad(deg(c.sigma_deg), 9) +
                    lpad(deg(c.worst_deg), 11) + "  " + removed_text(s) + "\n";
         } else if (is_missing(b, s) &&
@@ -77,9 +85,11 @@ std::string table(const Budget& b) {
     out += "\n" + pad("total", kHead) + lpad("RSS [°]", 9) + lpad("worst [°]", 11) + "\n";
     for (CalStep s : kAllCalSteps) {
         const Totals& t = b.totals[std::size_t(s)];
-        out += pad("  " + std::string(cal_step_label(s)), kHead) + lpad(deg(t.rss_deg), 9) +
-               lpad(deg(t.worst_deg), 11) + "\n";
+        out += pad("  " + std::string(cal_step_label(s)), kHead) +
+               lpad(b.assessed() ? deg(t.rss_deg) : "—", 9) + lpad(b.assessed() ? deg(t.worst_deg) : "—", 11) +
+               "\n";
     }
+    if (!b.assessed()) out += "  " + cannot_assess_text(b) + "\n";
     const std::vector<NoteRow> rows = note_rows(b.part.part);
     if (rows.empty()) return out;
     out += fmt::format("\n# the note's own figures for {} beside ours: ours is evaluated at the "
@@ -105,7 +115,16 @@ std::string table(const Budget& b) {
 }  // namespace
 
 namespace detail {
-// The csv rows of one budget (shared with the comparison).
+namespace {
+std::string term_status(const Term& t) {
+    std::string s = t.typ_in_place_of_max ? "typ: no max given" : "";
+    if (!t.verified) s += (s.empty() ? "" : "; ") + std::string("unverified figure");
+    return s;
+}
+}  // namespace
+
+// The csv rows of one budget (shared with the comparison). A total row of a part that cannot
+// be assessed says so in its status column.
 std::string budget_csv_rows(const Budget& b) {
     std::string out;
     for (CalStep s : kAllCalSteps)
@@ -115,13 +134,13 @@ std::string budget_csv_rows(const Budget& b) {
                             std::string(source_id(t.source)), t.figure, csv_number(v.sigma_deg),
                             csv_number(v.mean_deg), csv_number(v.worst_deg),
                             std::string(cal_step_id(removed_by(t.source))), "", "", "",
-                            t.typ_in_place_of_max ? "typ: no max given" : ""});
+                            term_status(t)});
         }
     for (CalStep s : kAllCalSteps) {
         const Totals& t = b.totals[std::size_t(s)];
         out += csv_row({"total", b.part.part, std::string(cal_step_id(s)), "total", "",
                         csv_number(t.rss_deg), csv_number(t.mean_deg), csv_number(t.worst_deg), "",
-                        "", "", "", ""});
+                        "", "", "", cannot_assess_text(b)});
     }
     for (const NoteRow& r : note_rows(b.part.part)) {
         const bool given = !std::isnan(r.note_error_deg);

@@ -40,7 +40,9 @@ std::string table(const std::vector<Budget>& budgets) {
             any = any || t != nullptr;
             // A term counted only after a calibration step shows its value there.
             const std::size_t at = std::size_t(counted_from(s));
-            line += t ? lpad(deg(t->by_step[at].sigma_deg) + (t->typ_in_place_of_max ? "ᵗ" : ""), 16) +
+            line += t ? lpad(deg(t->by_step[at].sigma_deg) + (t->typ_in_place_of_max ? "ᵗ" : "") +
+                                 (t->verified ? "" : "ᵘ"),
+                             16) +
                             lpad(deg(t->by_step[at].worst_deg), 9)
                       : lpad("—", 16) + lpad("—", 9);
         }
@@ -51,10 +53,12 @@ std::string table(const std::vector<Budget>& budgets) {
         out += pad("  " + std::string(cal_step_label(step)), 34);
         for (const Budget& b : budgets) {
             const Totals& t = b.totals[std::size_t(step)];
-            out += lpad(deg(t.rss_deg), 16) + lpad(deg(t.worst_deg), 9);
+            out += lpad(b.assessed() ? deg(t.rss_deg) : "—", 16) + lpad(b.assessed() ? deg(t.worst_deg) : "—", 9);
         }
         out += "\n";
     }
+    for (const Budget& b : budgets)
+        if (!b.assessed()) out += "# " + b.part.part + ": " + cannot_assess_text(b) + ": no totals\n";
     out += "# — : the part's source gives no figure (left out of its totals)\n";
     out += "# nonlinearity, calibrated: after factory calibration (uncalibrated, the nonlinearity "
            "line covers it)\n";
@@ -62,6 +66,12 @@ std::string table(const std::vector<Budget>& budgets) {
     for (const Budget& b : budgets)
         for (const Term& t : b.terms) any_typ = any_typ || t.typ_in_place_of_max;
     if (any_typ) out += "# ᵗ : --figures max, but the datasheet gives no max: its typ stands in\n";
+    bool any_unverified = false;
+    for (const Budget& b : budgets)
+        for (const Term& t : b.terms) any_unverified = any_unverified || !t.verified;
+    if (any_unverified)
+        out += "# ᵘ : the sensor database does not mark the figure verified against the vendor's "
+               "datasheet\n";
     return out;
 }
 

@@ -88,6 +88,7 @@ nlohmann::json budget_json(const Budget& b) {
                          {"magnitude", t.magnitude},
                          {"worst_magnitude", t.worst_magnitude > 0.0 ? t.worst_magnitude : t.magnitude},
                          {"typ_in_place_of_max", t.typ_in_place_of_max},
+                         {"verified", t.verified},
                          {"removed_by", cal_step_id(removed_by(t.source))},
                          {"counted_from", cal_step_id(counted_from(t.source))},
                          {"steps", steps}});
@@ -96,6 +97,11 @@ nlohmann::json budget_json(const Budget& b) {
     json missing = json::array();
     for (Source s : b.missing) missing.push_back(source_id(s));
     j["missing"] = missing;
+    // The totals below are partial when a required figure is missing: no verdict on them.
+    json missing_required = json::array();
+    for (Source s : b.missing_required) missing_required.push_back(source_id(s));
+    j["missing_required"] = missing_required;
+    j["assessed"] = b.assessed();
     json totals;
     for (CalStep s : kAllCalSteps) {
         const Totals& t = b.totals[std::size_t(s)];

@@ -36,6 +36,7 @@ struct Term {
     double worst_magnitude = 0.0;
     std::string figure;      // as quoted, with the operating point applied ("0.01 %/°C × 80 °C")
     bool typ_in_place_of_max = false;  // --figures max, but the datasheet gives no max
+    bool verified = true;              // false: its figure is in SensorFigures::unverified
     std::array<TermValue, kCalStepCount> by_step{};
 };
 
@@ -45,14 +46,30 @@ struct Totals {
     double mean_deg = 0.0;   // sum mean
 };
 
+// The lines every budget needs a figure for: each is printed by every accelerometer
+// datasheet's characteristics table and alone can exceed a tilt requirement many times over.
+// A part without one of them cannot be assessed: its totals lack a dominant term, and no
+// requirement is ever said to be met on them. The other lines (life, nonlinearity, cross-axis,
+// VRE, misalignment, hysteresis, quantisation) are missing from many datasheets; a part without
+// them is assessed, its totals optimistic by them, and says so.
+inline constexpr Source kRequiredSources[] = {Source::sensitivity, Source::sensitivity_temp,
+                                              Source::zero_g, Source::zero_g_temp, Source::noise};
+
 struct Budget {
     SensorFigures part;
     OperatingPoint op;
     CalibrationModel calibration;
     std::vector<Term> terms;        // in kAllSources order, present figures only
     std::vector<Source> missing;    // figures the source does not give
+    std::vector<Source> missing_required;  // those of kRequiredSources: cannot be assessed
     std::array<Totals, kCalStepCount> totals{};
+
+    bool assessed() const { return missing_required.empty(); }
 };
+
+// "cannot be assessed (missing: sensitivity error, noise)": the verdict on a part whose budget
+// lacks required figures (labels from source_label); empty when it is assessed.
+std::string cannot_assess_text(const Budget& budget);
 
 Budget compute_budget(const SensorFigures& part, const Conditions& conditions,
                       const CalibrationModel& calibration = {});

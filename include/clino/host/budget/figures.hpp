@@ -48,6 +48,11 @@ struct SensorFigures {
     // so their typ stands in (the tables mark those lines).
     bool max_figures = false;
     std::vector<Source> typ_in_place_of_max;
+
+    // Lines whose figure the sensor database does not mark verified against the vendor's
+    // document (its "verified": false, or a note value that differs from the verified typ);
+    // the tables mark them. Parts built in code claim nothing and leave it empty.
+    std::vector<Source> unverified;
 };
 
 // Which angle estimator the budget is for (--axes): the note's eq. 3a, eq. 3c, eq. 4 (3-axis

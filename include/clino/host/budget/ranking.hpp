@@ -14,22 +14,24 @@ enum class Criterion { worst_case, rss };
 
 struct Ranked {
     std::string part;
-    bool meets = false;
+    bool meets = false;             // only ever true for an assessed part
     CalStep needs = CalStep::none;  // the first step whose total meets the requirement
-    double total_deg = 0.0;         // that step's total (or, when it never meets, the best)
+    double total_deg = 0.0;         // that step's total (or, when it never meets, the best);
+                                    // 0 and not printed for a part that cannot be assessed
     std::vector<Source> missing;    // figures the part does not give: its total is optimistic
-    bool complete = true;           // has every core figure (kCoreSources)
+    std::vector<Source> missing_required;  // of kRequiredSources (budget.hpp): not assessed
+    bool complete = true;           // has every required figure (missing_required is empty)
+    std::vector<Source> unverified; // its lines whose figures are not verified (figures.hpp)
     std::string reason;             // why it is not ranked ("2 axes", "outside -40..85 °C")
+
+    // Has a budget the requirement can be checked on: applicable and complete.
+    bool assessed() const { return reason.empty() && complete; }
 };
 
-// Without these a part's budget lacks a dominant term, and it ranks behind every part that
-// has them (the others, cross-axis or misalignment, are missing from most datasheets).
-inline constexpr Source kCoreSources[] = {Source::sensitivity, Source::sensitivity_temp,
-                                          Source::zero_g, Source::zero_g_temp, Source::noise};
-
-// Complete meeting parts first: least calibration, then smallest total; then incomplete
-// meeting parts, the same way; then the others by their best total; parts the conditions do
-// not apply to last. Conditions as for compute_budget (an empty
+// Parts that meet the requirement first: least calibration, then smallest total; then the
+// assessed parts that do not meet it, by their best total; then the parts that cannot be
+// assessed (a required figure missing: never said to meet, whatever their partial total);
+// parts the conditions do not apply to last. Conditions as for compute_budget (an empty
 // temperature means each part's upper operating temperature).
 std::vector<Ranked> rank_for_requirement(const std::vector<SensorFigures>& parts,
                                          double requirement_deg, Criterion criterion,

@@ -31,7 +31,7 @@ std::string render_comparison(const std::vector<Budget>& budgets, Format format)
 std::string render_ranking(const std::vector<Ranked>& ranked, double requirement_deg,
                            Criterion criterion, const Conditions& conditions, Format format);
 inline constexpr const char* kRankingCsvHeader =
-    "rank,part,meets,complete,needs,criterion,total_deg,requirement_deg,missing,reason";
+    "rank,part,meets,complete,needs,criterion,total_deg,requirement_deg,missing,reason,unverified";
 
 // A Monte Carlo result; table and json include the budget it checks, csv is the
 // comparison alone (columns kMonteCarloCsvHeader).
