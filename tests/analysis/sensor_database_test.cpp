@@ -111,6 +111,53 @@ TEST(SensorDatabase, FiguresTheBudgetUsesMatchTheNote) {
     EXPECT_EQ(*t1.acc("noise_density_ug_per_rthz")->note_table1, 65.0);
 }
 
+TEST(SensorDatabase, Adxl355HoldsTheRev0Table2Figures) {
+    // Typed from the ADXL354/ADXL355 data sheet Rev. 0 (9/2016), Table 2 (min / typ / max):
+    // sensitivity 256 000 / 128 000 / 64 000 LSB/g at +-2.048 / 4.096 / 8.192 g, +-8 %;
+    // 0.01 %/degC; 0.1 %FS; cross-axis 1 %; 0 g output +-25 typ / 75 max mg; its tempco
+    // +-0.02 typ / 0.15 max mg/degC; repeatability +-3.5 mg X/Y; 25 ug/sqrt(Hz); -40..+125 degC.
+    const SensorDatabase db = SensorDatabase::load(CLINO_TEST_SENSOR_DIR);
+    const auto& p = db.find("ADXL355");
+    EXPECT_EQ(p.acc("full_scale_g")->values, (std::vector<double>{2.048, 4.096, 8.192}));
+    EXPECT_EQ(p.acc("sensitivity_lsb_per_g")->values, (std::vector<double>{256000, 128000, 64000}));
+    EXPECT_EQ(*p.acc("sensitivity_tolerance_pct")->max, 8.0);
+    EXPECT_EQ(*p.acc("sensitivity_tempco_pct_per_degc")->typ, 0.01);
+    EXPECT_EQ(*p.acc("nonlinearity_pct_fs")->typ, 0.1);
+    EXPECT_EQ(*p.acc("cross_axis_pct")->typ, 1.0);
+    EXPECT_EQ(*p.acc("zero_g_offset_mg")->typ, 25.0);
+    EXPECT_EQ(*p.acc("zero_g_offset_mg")->max, 75.0);
+    EXPECT_EQ(*p.acc("zero_g_tempco_mg_per_degc")->typ, 0.02);
+    EXPECT_EQ(*p.acc("zero_g_tempco_mg_per_degc")->max, 0.15);
+    EXPECT_EQ(*p.acc("zero_g_life_mg")->typ, 3.5);
+    EXPECT_EQ(*p.acc("noise_density_ug_per_rthz")->typ, 25.0);
+    EXPECT_EQ(*p.acc("operating_temp_degc")->min, -40.0);
+    EXPECT_EQ(*p.acc("operating_temp_degc")->max, 125.0);
+    // Verified against Rev. 0 Table 2, except the two figures whose printed unit is in doubt
+    // (VRW "um/sec/sqrt(Hr)", VRE "g").
+    for (const auto& [key, f] : p.accelerometer) {
+        const bool unit_in_doubt = key == "vrw_mps_per_rth" || key == "vre_mg";
+        EXPECT_EQ(f.source.verified, !unit_in_doubt) << key;
+        EXPECT_EQ(f.source.revision, "0") << key;
+        EXPECT_EQ(f.source.table, "Table 2") << key;
+    }
+}
+
+TEST(SensorDatabase, Iis3dhhcSecondhandNonlinearityStaysUnverified) {
+    const SensorDatabase db = SensorDatabase::load(CLINO_TEST_SENSOR_DIR);
+    const auto& p = db.find("IIS3DHHC");
+    ASSERT_NE(p.acc("nonlinearity_pct_fs"), nullptr);
+    EXPECT_EQ(*p.acc("nonlinearity_pct_fs")->typ, 2.0);
+    EXPECT_FALSE(p.acc("nonlinearity_pct_fs")->source.verified);
+    // The DS12292 Rev 2 front page: 45 ug/sqrt(Hz), < 0.4 mg/degC, -40..+85 degC.
+    EXPECT_TRUE(p.acc("noise_density_ug_per_rthz")->source.verified);
+    EXPECT_EQ(*p.acc("zero_g_tempco_mg_per_degc")->max, 0.4);
+    EXPECT_TRUE(p.acc("zero_g_tempco_mg_per_degc")->source.verified);
+    EXPECT_TRUE(p.acc("operating_temp_degc")->source.verified);
+    // The note's Table 1 values that DS12292 Table 2 would have to confirm stay unverified.
+    for (const char* key : {"sensitivity_tolerance_pct", "sensitivity_tempco_pct_per_degc", "zero_g_offset_mg"})
+        EXPECT_FALSE(p.acc(key)->source.verified) << key;
+}
+
 TEST(SensorDatabase, PrintedRandomWalkAgreesWithTheDensityWhereTheSheetIsConsistent) {
     // ARW [deg/sqrt(h)] = ND [deg/s/sqrt(Hz)] 60 / sqrt(2): 5 mdps/sqrt(Hz) -> 0.212.
     const SensorDatabase db = SensorDatabase::load(CLINO_TEST_SENSOR_DIR);

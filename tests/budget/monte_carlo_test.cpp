@@ -17,7 +17,8 @@ namespace {
 
 constexpr double kDegPerRad = clino::kDegPerRad<double>;
 
-// A three-axis part with the ADXL355's datasheet figures (typ where printed; 8 % is its max).
+// A three-axis part with the ADXL355's data sheet figures, Rev. 0 Table 2 (typ where printed;
+// 8 % is its max; 3.5 mg is the X/Y repeatability over life).
 cb::SensorFigures triaxial_part() {
     cb::SensorFigures p;
     p.part = "ADXL355-LIKE";
@@ -25,9 +26,9 @@ cb::SensorFigures triaxial_part() {
     p.sensitivity_tolerance_pct = 8.0;
     p.sensitivity_tempco_pct_per_degc = 0.01;
     p.zero_g_offset_mg = 25.0;
-    p.zero_g_life_mg = 2.0;
-    p.zero_g_tempco_mg_per_degc = 0.01;
-    p.noise_density_ug_per_sqrt_hz = 22.5;
+    p.zero_g_life_mg = 3.5;
+    p.zero_g_tempco_mg_per_degc = 0.02;
+    p.noise_density_ug_per_sqrt_hz = 25.0;
     p.nonlinearity_pct_fs = 0.1;
     p.cross_axis_pct = 1.0;
     p.full_scale_g = 2.048;
