@@ -45,7 +45,9 @@ constexpr const char* kBudgetFooter = R"(Modes (exactly one)
                        the format)
   --compare A,B,...    parts side by side (names or part files)
   --requirement DEG    the database's parts that meet DEG, ranked, with the calibration each
-                       needs (--criterion worst|rss picks the total)
+                       needs (--criterion worst|rss picks the total); a part without a
+                       figure every budget needs follows the assessed parts as "cannot be
+                       assessed"; † marks figures not verified against the datasheet
   --monte-carlo N      (with --sensor) draw N sensors from the datasheet distributions,
                        measure their tilt errors, compare with the budget
 

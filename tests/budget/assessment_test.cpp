@@ -239,6 +239,11 @@ TEST(Assessment, TheDatabasesUnverifiedFiguresFollowTheirFiles) {
     std::sort(u.begin(), u.end());
     EXPECT_EQ(u, (std::vector<Source>{Source::sensitivity, Source::sensitivity_temp, Source::zero_g,
                                       Source::nonlinearity, Source::nonlinearity_residual}));
+    // With the note's Table 1: its 0.4 mg/degC is the datasheet's verified bound, its 65 ug/sqrt(Hz)
+    // is not the datasheet's 45.
+    const std::vector<Source> note1 = cb::to_budget_figures(db.find("IIS3DHHC"), cb::FigureSet::note).unverified;
+    EXPECT_EQ(std::count(note1.begin(), note1.end(), Source::zero_g_temp), 0);
+    EXPECT_EQ(std::count(note1.begin(), note1.end(), Source::noise), 1);
     // ADXL355, checked against Rev. 0 Table 2: only the VRE's printed unit is in doubt.
     EXPECT_EQ(cb::to_budget_figures(db.find("ADXL355")).unverified, std::vector<Source>{Source::vre});
 }

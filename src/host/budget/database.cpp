@@ -79,8 +79,10 @@ private:
                 if (f.typ && *f.typ != *n)
                     out.caveats.push_back(fmt::format("{}: the note's {:g}, not the datasheet's typ {:g}",
                                                       label, *n, *f.typ));
-                // The note's value is the datasheet's only where it equals a verified typ.
-                verified = verified && f.typ && *f.typ == *n;
+                // The note's value is the datasheet's only where it equals the verified value
+                // the datasheet set takes (typ, else max).
+                const std::optional<double> sheet = f.typ ? f.typ : f.max;
+                verified = verified && sheet && *sheet == *n;
                 return n;
             }
         }

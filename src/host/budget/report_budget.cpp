@@ -61,7 +61,7 @@ std::string table(const Budget& b) {
     if (!b.assessed())
         out += "# " + cannot_assess_text(b) + ": the lines below do not add up to the part's error, so no "
                "total is given\n";
-    constexpr std::size_t kSource = 28, kFigure = 32, kHead = kSource + kFigure;
+    constexpr std::size_t kSource = 28, kFigure = 40, kHead = kSource + kFigure;
     out += pad("", kHead) + lpad("uncalibrated", 20) + lpad("after every step", 20) + "\n";
     out += pad("source", kSource) + pad("figure", kFigure) + lpad("1σ [°]", 9) + lpad("worst [°]", 11) +
            lpad("1σ [°]", 9) + lpad("worst [°]", 11) + "  removed by\n";
@@ -72,7 +72,9 @@ std::string table(const Budget& b) {
             const Term& t = b.terms[next++];
             const TermValue& v = t.by_step[0];
             const TermValue& c = t.by_step[last];
-            out += pad(source_label(s), kSource) + pad(t.figure + (t.typ_in_place_of_max ? " (typ)" : "") + (t.verified ? "" : " (unverified)"), kFigure) +
+            const std::string figure =
+                t.figure + (t.typ_in_place_of_max ? " (typ)" : "") + (t.verified ? "" : " (unverified)");
+            out += pad(source_label(s), kSource) + pad(figure, kFigure) +
                    lpad(deg(v.sigma_deg), 9) + lpad(deg(v.worst_deg), 11) + lpad(deg(c.sigma_deg), 9) +
                    lpad(deg(c.worst_deg), 11) + "  " + removed_text(s) + "\n";
         } else if (is_missing(b, s) &&
