@@ -150,6 +150,14 @@ TEST(Assessment, BudgetAndCompareGiveNoTotalForAPartThatCannotBeAssessed) {
     EXPECT_NE(row.find_first_of("0123456789"), std::string::npos) << row;
     EXPECT_EQ(row.substr(row.size() - 3), "—") << row;
 
+    // The Monte Carlo checks the lines it has, and gives no total either.
+    const clino_test::Result mc = run_budget("--sensor " + gappy + " --monte-carlo 100", kGapDir);
+    ASSERT_EQ(mc.status, 0) << mc.err;
+    EXPECT_NE(mc.out.find("every line: no total, the part cannot be assessed (missing: sensitivity vs temperature, "
+                          "zero-g vs temperature)"),
+              std::string::npos) << mc.out;
+    EXPECT_EQ(mc.out.find("every line: RSS"), std::string::npos);
+
     const nlohmann::json j = nlohmann::json::parse(run_budget("--sensor " + gappy + " --format json", kGapDir).out);
     EXPECT_FALSE(j["assessed"].get<bool>());
     EXPECT_EQ(j["missing_required"], nlohmann::json::array({"sensitivity_temp", "zero_g_temp"}));

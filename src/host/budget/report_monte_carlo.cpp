@@ -125,10 +125,13 @@ std::string render_monte_carlo(const Budget& b, const MonteCarloResult& mc, Form
                 out += row("  99th percentile [°] vs worst case", deg(st.analytic_worst_deg), deg(st.p99_abs_deg), "—",
                            st.worst_covers_p99 ? "covered" : "NOT covered");
                 out += row("  max |error| [°]", "", deg(st.max_abs_deg), "", "");
+                // The budget's own totals only where the part is assessed (budget.hpp).
                 out += fmt::format("  {:.2f} % of the draws above the worst case ({:.2f} % for N(0, RSS²)); "
-                                   "every line: RSS {} °, worst {} °\n",
+                                   "{}\n",
                                    100.0 * st.fraction_above_worst, 100.0 * st.gaussian_fraction_above_worst,
-                                   deg(st.budget_rss_deg), deg(st.budget_worst_deg));
+                                   b.assessed() ? fmt::format("every line: RSS {} °, worst {} °", deg(st.budget_rss_deg),
+                                                              deg(st.budget_worst_deg))
+                                                : "every line: no total, the part " + cannot_assess_text(b));
                 const ToleranceParts& t = st.rms_tolerance;
                 out += fmt::format("  RMS tolerance = sampling {} + curvature {} + noise model {} + calibration {} + "
                                    "resolution {} °\n",
