@@ -20,5 +20,11 @@ add_executable(clino_update_driver update_driver.cpp)
 target_link_libraries(clino_update_driver PRIVATE clino::core)
 clino_strict_warnings(clino_update_driver)
 
+# err_deg after a disturbance against the real scatter of theta (docs/benchmarks.md). Core
+# headers only, so that the same source measures an older tree.
+add_executable(static_err_recovery static_err_recovery.cpp)
+target_link_libraries(static_err_recovery PRIVATE clino::core)
+clino_strict_warnings(static_err_recovery)
+
 # The dynamic inclinometer's accuracy benchmark and its baselines.
 add_subdirectory(baselines)

@@ -14,6 +14,19 @@ namespace clino {
 // 15 ug/sqrt(Hz) part as ten times its noise). The average is exponential with a time
 // constant of `tau_samples`, and an arithmetic mean over the first samples so it converges
 // without a prior.
+//
+// Why robust: a change of position, an outlier sample or a knock puts second differences of
+// thousands of sigma into the average, and an exponential average needs many time constants to
+// forget them. Two defences, both O(1):
+//  * clipping — each d^2 counts at most kClipLimit times the current average (d clipped at
+//    3 sigma; the average of clipped squares of Gaussian d is kClipMean = 0.995 of their
+//    variance, corrected on reading). One outlier moves the estimate by at most 8 / tau_samples;
+//    a real rise of the noise is still followed, the average growing by up to a factor
+//    exp(8 / tau_samples) per sample.
+//  * holding — while the caller flags motion the average is left as it is (motion is no
+//    noise). A motion that lasts tau_samples is taken as the noise (the average resumes,
+//    clipped); when such a long motion ends, the average restarts from the next kMinSamples
+//    still differences, the estimate of the motion being reported meanwhile.
 template <typename T>
 class DifferenceNoiseEstimator {
 public:
@@ -23,6 +36,16 @@ public:
     // 1 / sqrt(N): 25 % for 16, 7 % for 200. err_deg must be within +-30 % of the truth once
     // settled; 200 makes that a 4-sigma event (4 s at 50 Hz).
     static constexpr int kMinSamples = 200;
+    // E[min(z^2, 9)] for a standard normal z: the mean of squares clipped at 3 sigma.
+    static constexpr T kClipMean = T(0.9950072780344535);
+    // The clip on d^2 as a multiple of the average kept (which is kClipMean * 6 sigma^2): 9 / kClipMean.
+    static constexpr T kClipLimit = T(9.045159968858401);
+    // Differences averaged before clipping starts: before, the average itself scatters too much
+    // (+-50 % after 16) to judge a difference by.
+    static constexpr int kClipFrom = 16;
+    // Added to the clip (squared input unit; (1 ug)^2 for input in g): an average of exactly 0,
+    // from input without noise, would otherwise clip every later difference to 0.
+    static constexpr T kClipFloor = T(1e-12);
 
     void configure(T tau_samples) noexcept {
         alpha_min_ = tau_samples > T(1) ? T(1) / tau_samples : T(1);
@@ -30,22 +53,34 @@ public:
         // constant and the per-sample division is skipped.
         const T limit = T(1) / alpha_min_;
         mean_phase_ = limit < T(kCountCap) ? static_cast<int>(limit) : kCountCap;
+        hold_limit_ = mean_phase_;
         reset();
     }
     void reset() noexcept {
         pushed_ = 0;
         prev1_ = diff1_ = Vec3<T>{};
-        var6_ = Vec3<T>{};
+        avg_ = fresh_ = Vec3<T>{};
+        held_ = 0;
+        fresh_samples_ = 0;
+        long_motion_ = restarting_ = false;
+        quiet_ = true;
     }
 
     // d = (x - x[k-1]) - (x[k-1] - x[k-2]) from the first differences: two subtractions per axis,
     // exact while consecutive readings lie within a factor of 2 of each other (Sterbenz), where
-    // x - 2 x[k-1] + x[k-2] rounds at the size of x.
-    void push(const Vec3<T>& x) noexcept {
+    // x - 2 x[k-1] + x[k-2] rounds at the size of x. `moving`: the caller's motion flag for x
+    // (the average holds, see above).
+    void push(const Vec3<T>& x, bool moving = false) noexcept {
         const Vec3<T> d1 = x - prev1_;
-        if (pushed_ > mean_phase_ + 1) {  // the exponential phase, where the weight is alpha_min
+        if (moving || !quiet_) {
+            disturbed(d1, moving);
+        } else if (pushed_ > mean_phase_ + 1) {  // the exponential phase, where the weight is alpha_min
             const Vec3<T> d = d1 - diff1_;
-            for (int i = 0; i < 3; ++i) var6_[i] += alpha_min_ * (d[i] * d[i] - var6_[i]);
+            for (int i = 0; i < 3; ++i) {
+                const T q = d[i] * d[i];
+                const T clip = kClipLimit * avg_[i] + kClipFloor;
+                avg_[i] += alpha_min_ * ((q < clip ? q : clip) - avg_[i]);
+            }
             if (pushed_ < kCountCap + 2) ++pushed_;
         } else {
             start(d1);
@@ -55,32 +90,100 @@ public:
     }
 
     bool ready() const noexcept { return pushed_ >= kMinSamples + 2; }
-    // Second differences averaged so far.
+    // Second differences averaged so far (restarted after a long motion at kMinSamples).
     int count() const noexcept { return pushed_ > 2 ? pushed_ - 2 : 0; }
     // The last sample pushed (the zero vector after a reset).
     const Vec3<T>& last() const noexcept { return prev1_; }
     // sigma^2 per axis, in the squared unit of the input.
-    Vec3<T> variance() const noexcept { return (T(1) / T(6)) * var6_; }
+    Vec3<T> variance() const noexcept { return (T(1) / (T(6) * kClipMean)) * avg_; }
 
 private:
     static constexpr int kCountCap = 1 << 30;
 
+    // avg += a (q - avg) per axis with q = d^2, clipped once `count` differences are in it;
+    // before that q = kClipMean d^2, the unclipped square scaled to what the average keeps.
+    static void average_into(Vec3<T>& avg, const Vec3<T>& d, T a, int count) noexcept {
+        for (int i = 0; i < 3; ++i) {
+            T q = d[i] * d[i];
+            if (count > kClipFrom) {
+                const T clip = kClipLimit * avg[i] + kClipFloor;
+                q = q < clip ? q : clip;
+            } else {
+                q *= kClipMean;
+            }
+            avg[i] += a * (q - avg[i]);
+        }
+    }
+
     // The first two samples (no second difference yet) and the arithmetic mean that follows.
     void start(const Vec3<T>& d1) noexcept {
         if (pushed_ >= 2) {
-            const Vec3<T> d = d1 - diff1_;
             const T a = T(1) / T(pushed_ - 1);  // 1 / count, count <= mean_phase
-            for (int i = 0; i < 3; ++i) var6_[i] += a * (d[i] * d[i] - var6_[i]);
+            average_into(avg_, d1 - diff1_, a, pushed_ - 1);
         }
         ++pushed_;
+    }
+    // The average as on the quiet path (start-up or exponential phase).
+    void average(const Vec3<T>& d1) noexcept {
+        if (pushed_ > mean_phase_ + 1) {
+            average_into(avg_, d1 - diff1_, alpha_min_, kCountCap);
+            if (pushed_ < kCountCap + 2) ++pushed_;
+        } else {
+            start(d1);
+        }
+    }
+
+    // Motion, the first sample after it, and the restart after a long motion (off the quiet path).
+    void disturbed(const Vec3<T>& d1, bool moving) noexcept {
+        quiet_ = false;
+        if (moving) {
+            if (held_ < hold_limit_) {
+                ++held_;
+                return;
+            }
+            long_motion_ = true;  // as long as the averaging time: the noise the angle sees
+            restarting_ = false;
+            average(d1);
+            return;
+        }
+        held_ = 0;
+        if (long_motion_) {
+            long_motion_ = false;
+            restarting_ = true;
+            fresh_samples_ = 0;
+            fresh_ = Vec3<T>{};
+        }
+        if (!restarting_) {  // a short motion has ended: the average continues
+            quiet_ = true;
+            average(d1);
+            return;
+        }
+        // Restart: the differences of the still samples after a long motion (the first two
+        // reach back into it), averaged arithmetically; the average of the motion stays in use
+        // until there are kMinSamples of them.
+        const int n = ++fresh_samples_ - 2;
+        if (n < 1) return;
+        average_into(fresh_, d1 - diff1_, T(1) / T(n), n);
+        if (n < kMinSamples) return;
+        avg_ = fresh_;
+        pushed_ = kMinSamples + 2;  // later differences weigh in as the 201st, 202nd, ...
+        restarting_ = false;
+        quiet_ = true;
     }
 
     T alpha_min_ = T(1);
     int mean_phase_ = 1;  // samples averaged arithmetically before the exponential phase
+    int hold_limit_ = 1;  // motion samples held before a motion counts as the noise
     Vec3<T> prev1_{};
     Vec3<T> diff1_{};  // prev1 - the sample before it
-    Vec3<T> var6_{};
+    Vec3<T> avg_{};    // mean of the (clipped) squared second differences: kClipMean * 6 sigma^2
+    Vec3<T> fresh_{};  // the restart's mean after a long motion
     int pushed_ = 0;   // samples since the reset (capped): count() + 2 once there are differences
+    int held_ = 0;     // consecutive motion samples held
+    int fresh_samples_ = 0;  // still samples since the restart began
+    bool long_motion_ = false;  // the current motion outlasted hold_limit
+    bool restarting_ = false;   // averaging fresh_ after a long motion
+    bool quiet_ = true;  // no motion, no restart: the fast path applies
 };
 
 // Exponentially weighted mean and variance (West's update): numerically safe in float, where

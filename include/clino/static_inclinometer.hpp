@@ -192,8 +192,14 @@ public:
             std::fabs(raw.z) >= saturation_limit_)
             flags |= kTiltSaturated;
 
-        noise_.push(dev);
         scatter_.push(dev);
+        const T n2 = norm_squared(dev);  // with two axes the band is (-inf, inf)
+        const bool moving =
+            n2 < motion_norm2_low_ || n2 > motion_norm2_high_ || scatter_.total_variance() > motion_var_limit_;
+        if (moving) flags |= kTiltMotion;
+        // The noise estimate holds during motion and clips outliers (noise_estimators.hpp): a
+        // change of position, a knock or a spike does not inflate err_deg afterwards.
+        noise_.push(dev, moving);
         // The filtered vector itself is formed when it is read (filtered()): output() may run at
         // a fraction of the sample rate.
         switch (params_.filter) {
@@ -203,9 +209,6 @@ public:
         }
         have_estimate_ = true;
 
-        const T n2 = norm_squared(dev);  // with two axes the band is (-inf, inf)
-        if (n2 < motion_norm2_low_ || n2 > motion_norm2_high_ || scatter_.total_variance() > motion_var_limit_)
-            flags |= kTiltMotion;
         // settled() cannot turn false again before a reset (the window stays full, the
         // low-pass variance ratio only falls, the noise count only grows): once seen, cached.
         if (!settled_) settled_ = settled();
