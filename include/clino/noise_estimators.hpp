@@ -53,7 +53,9 @@ public:
         // constant and the per-sample division is skipped.
         const T limit = T(1) / alpha_min_;
         mean_phase_ = limit < T(kCountCap) ? static_cast<int>(limit) : kCountCap;
-        hold_limit_ = mean_phase_;
+        // tau_samples rounded (mean_phase may fall one short of it: 1 / (1 / tau) rounds)
+        hold_limit_ = tau_samples <= T(1) ? 1
+                      : (tau_samples < T(kCountCap) ? static_cast<int>(tau_samples + T(0.5)) : kCountCap);
         reset();
     }
     void reset() noexcept {

@@ -1,6 +1,8 @@
 // Noise estimators (noise_estimators.hpp): the second-difference estimator recovers the
 // white-noise sigma of each axis within a few per cent and is blind to a tilt changing at a
-// constant rate (a first-difference estimate, computed beside it, is not); the exponentially
+// constant rate (a first-difference estimate, computed beside it, is not); an outlier moves it
+// by no more than its clip, a real rise of the noise is followed, motion is held and a long
+// motion restarts it; the exponentially
 // weighted variance works in float on a 1 g signal with micro-g scatter, where the textbook
 // E[x^2] - E[x]^2 (also computed beside it) cancels to nothing.
 #include <gtest/gtest.h>
@@ -116,6 +118,105 @@ TEST(NoiseEstimatorLifecycle, CountsReadyAndReset) {
     EXPECT_FALSE(e.ready());
     EXPECT_EQ(e.count(), 0);
     EXPECT_EQ(e.variance().x, 0.0);
+}
+
+// The clip's bias correction: E[min(z^2, c^2)] for a standard normal z, in closed form
+// (P(|z| < c) - 2 c phi(c) + c^2 P(|z| > c)) with c = 3.
+TEST(NoiseEstimatorRobust, ClipMeanIsTheClosedForm) {
+    const double c = 3;
+    const double tail = std::erfc(c / std::sqrt(2.0));
+    const double phi = std::exp(-c * c / 2) / std::sqrt(2 * clino_test::kPi);
+    const double kappa = (1 - tail) - 2 * c * phi + c * c * tail;
+    EXPECT_NEAR(DifferenceNoiseEstimator<double>::kClipMean, kappa, 1e-15);
+    EXPECT_NEAR(DifferenceNoiseEstimator<double>::kClipLimit, c * c / kappa, 1e-14);
+}
+
+// One outlier sample of 0.5 g (nothing flags it) among 1 mg of noise: its three second
+// differences each raise the average by at most alpha (kClipLimit - 1) of it, so sigma^2 rises
+// by at most (1 + alpha (kClipLimit - 1))^3 - 1, 2.4 % at tau = 1000. Unclipped it would be
+// (0.5^2 + 1 + 0.5^2) / (6e-6) times alpha: a 250-fold rise.
+TYPED_TEST(NoiseEstimator, OneOutlierMovesTheEstimateByTheClipAtMost) {
+    using T = TypeParam;
+    const double sigma = 1e-3, tau = 1000;
+    DifferenceNoiseEstimator<T> e;
+    e.configure(T(tau));
+    clino_test::Gauss g(31);
+    auto noisy = [&](double spike) {
+        return Vec3<T>{static_cast<T>(0.1 + spike + sigma * g()), static_cast<T>(0.2 + sigma * g()),
+                       static_cast<T>(0.97 + sigma * g())};
+    };
+    for (int k = 0; k < 3000; ++k) e.push(noisy(0));
+    const Vec3<T> before = e.variance();
+    e.push(noisy(0.5));
+    e.push(noisy(0));
+    e.push(noisy(0));
+    const double a = 1 / tau, bound = std::pow(1 + a * (D(DifferenceNoiseEstimator<T>::kClipLimit) - 1), 3);
+    EXPECT_LE(D(e.variance().x) / D(before.x), bound * (1 + 1e-5));
+    EXPECT_NEAR(std::sqrt(D(e.variance().x)) / sigma, 1.0, 0.06);
+}
+
+// A real rise of the noise (1 mg to 4 mg, nothing flagged) is still followed: the clipped
+// average grows by up to a factor 1 + 8 alpha per sample, so the sixteen-fold variance is
+// reached in about 0.35 tau; after 2 tau sigma is within 10 % of the new level.
+TYPED_TEST(NoiseEstimator, FollowsARiseOfTheNoise) {
+    using T = TypeParam;
+    const double tau = 1000;
+    DifferenceNoiseEstimator<T> e;
+    e.configure(T(tau));
+    clino_test::Gauss g(32);
+    for (int k = 0; k < 3000; ++k) e.push(Vec3<T>{static_cast<T>(0.3 + 1e-3 * g()), T(0), T(1)});
+    for (int k = 0; k < 2000; ++k) e.push(Vec3<T>{static_cast<T>(0.3 + 4e-3 * g()), T(0), T(1)});
+    EXPECT_NEAR(std::sqrt(D(e.variance().x)) / 4e-3, 1.0, 0.1);
+}
+
+// While the caller flags motion the average holds, bit for bit, for tau samples; a motion that
+// lasts longer is taken in; when it ends, the motion's estimate stays until kMinSamples still
+// differences (after two that reach into the motion) have been averaged, which then replace it.
+TYPED_TEST(NoiseEstimator, HoldsDuringMotionAndRestartsAfterALongOne) {
+    using T = TypeParam;
+    const int tau = 500;
+    DifferenceNoiseEstimator<T> e;
+    e.configure(T(tau));
+    clino_test::Gauss g(33);
+    auto noisy = [&](double sigma) {
+        return Vec3<T>{static_cast<T>(0.3 + sigma * g()), static_cast<T>(-0.1 + sigma * g()), T(0.95)};
+    };
+    for (int k = 0; k < 2000; ++k) e.push(noisy(1e-3));
+    const Vec3<T> quiet = e.variance();
+    const int count = e.count();
+    for (int k = 0; k < tau; ++k) e.push(noisy(0.05), true);  // shaken, flagged: held
+    EXPECT_EQ(D(e.variance().x), D(quiet.x));
+    EXPECT_EQ(D(e.variance().y), D(quiet.y));
+    EXPECT_EQ(e.count(), count);
+    for (int k = 0; k < 2000; ++k) e.push(noisy(0.05), true);  // longer than tau: taken in
+    const Vec3<T> shaken = e.variance();
+    EXPECT_GT(std::sqrt(D(shaken.x)), 10e-3);
+    const int n_min = DifferenceNoiseEstimator<T>::kMinSamples;
+    for (int k = 0; k < n_min + 1; ++k) {
+        e.push(noisy(1e-3));
+        EXPECT_EQ(D(e.variance().x), D(shaken.x)) << k;
+    }
+    e.push(noisy(1e-3));
+    EXPECT_NEAR(std::sqrt(D(e.variance().x)) / 1e-3, 1.0, 0.25);  // 200 differences: 7 % scatter
+    EXPECT_NEAR(std::sqrt(D(e.variance().y)) / 1e-3, 1.0, 0.25);
+    EXPECT_EQ(e.count(), n_min);
+    EXPECT_TRUE(e.ready());
+}
+
+// A motion shorter than tau leaves the estimate as it was: no restart, the average continues.
+TYPED_TEST(NoiseEstimator, AShortMotionLeavesTheEstimate) {
+    using T = TypeParam;
+    DifferenceNoiseEstimator<T> e;
+    e.configure(T(500));
+    clino_test::Gauss g(34);
+    for (int k = 0; k < 2000; ++k) e.push(Vec3<T>{static_cast<T>(0.3 + 1e-3 * g()), T(0), T(1)});
+    const double quiet = D(e.variance().x);
+    for (int k = 0; k < 100; ++k) e.push(Vec3<T>{static_cast<T>(0.3 + 0.2 * g()), T(0), T(1)}, true);
+    e.push(Vec3<T>{static_cast<T>(0.3 + 1e-3 * g()), T(0), T(1)});  // two differences reach into
+    e.push(Vec3<T>{static_cast<T>(0.3 + 1e-3 * g()), T(0), T(1)});  // the motion: clipped
+    const double bound = std::pow(1 + (D(DifferenceNoiseEstimator<T>::kClipLimit) - 1) / 500, 2);
+    EXPECT_LT(D(e.variance().x) / quiet, bound * 1.00001);
+    EXPECT_GT(D(e.variance().x) / quiet, 0.99);
 }
 
 // EwVariance3 in float on 1 g with 100 ug of scatter (the motion flag's use: tau of a few
