@@ -53,6 +53,7 @@ public:
         // constant and the per-sample division is skipped.
         const T limit = T(1) / alpha_min_;
         mean_phase_ = limit < T(kCountCap) ? static_cast<int>(limit) : kCountCap;
+        counted_ = mean_phase_ > kMinSamples ? mean_phase_ : kMinSamples;
         // tau_samples rounded (mean_phase may fall one short of it: 1 / (1 / tau) rounds)
         hold_limit_ = tau_samples <= T(1) ? 1
                       : (tau_samples < T(kCountCap) ? static_cast<int>(tau_samples + T(0.5)) : kCountCap);
@@ -64,8 +65,8 @@ public:
         avg_ = fresh_ = Vec3<T>{};
         held_ = 0;
         fresh_samples_ = 0;
-        long_motion_ = restarting_ = false;
-        quiet_ = true;
+        state_ = State::kQuiet;
+        restarting_ = false;
     }
 
     // d = (x - x[k-1]) - (x[k-1] - x[k-2]) from the first differences: two subtractions per axis,
@@ -74,16 +75,16 @@ public:
     // (the average holds, see above).
     void push(const Vec3<T>& x, bool moving = false) noexcept {
         const Vec3<T> d1 = x - prev1_;
-        if (moving || !quiet_) {
+        if (static_cast<int>(state_) != static_cast<int>(moving)) {  // not quiet, or not the long motion
             disturbed(d1, moving);
-        } else if (pushed_ > mean_phase_ + 1) {  // the exponential phase, where the weight is alpha_min
+        } else if (pushed_ > counted_ + 1) {  // past the count: exponential, the weight alpha_min
+            // One loop per operation: compilers pair x and y in vector instructions this way.
             const Vec3<T> d = d1 - diff1_;
-            for (int i = 0; i < 3; ++i) {
-                const T q = d[i] * d[i];
-                const T clip = kClipLimit * avg_[i] + kClipFloor;
-                avg_[i] += alpha_min_ * ((q < clip ? q : clip) - avg_[i]);
-            }
-            if (pushed_ < kCountCap + 2) ++pushed_;
+            T q[3], clip[3];
+            for (int i = 0; i < 3; ++i) q[i] = d[i] * d[i];
+            for (int i = 0; i < 3; ++i) clip[i] = kClipLimit * avg_[i] + kClipFloor;
+            for (int i = 0; i < 3; ++i) q[i] = q[i] < clip[i] ? q[i] : clip[i];
+            for (int i = 0; i < 3; ++i) avg_[i] += alpha_min_ * (q[i] - avg_[i]);
         } else {
             start(d1);
         }
@@ -92,7 +93,8 @@ public:
     }
 
     bool ready() const noexcept { return pushed_ >= kMinSamples + 2; }
-    // Second differences averaged so far (restarted after a long motion at kMinSamples).
+    // Second differences averaged so far, counted up to max(tau_samples, kMinSamples) (restarted
+    // after a long motion at kMinSamples).
     int count() const noexcept { return pushed_ > 2 ? pushed_ - 2 : 0; }
     // The last sample pushed (the zero vector after a reset).
     const Vec3<T>& last() const noexcept { return prev1_; }
@@ -117,52 +119,54 @@ private:
         }
     }
 
-    // The first two samples (no second difference yet) and the arithmetic mean that follows.
+    // The first two samples (no second difference yet), the arithmetic mean that follows and,
+    // when tau_samples < kMinSamples, the exponential average until kMinSamples are counted.
     void start(const Vec3<T>& d1) noexcept {
         if (pushed_ >= 2) {
-            const T a = T(1) / T(pushed_ - 1);  // 1 / count, count <= mean_phase
-            average_into(avg_, d1 - diff1_, a, pushed_ - 1);
+            const int count = pushed_ - 1;
+            const T a = count <= mean_phase_ ? T(1) / T(count) : alpha_min_;
+            average_into(avg_, d1 - diff1_, a, count);
         }
         ++pushed_;
     }
-    // The average as on the quiet path (start-up or exponential phase).
+    // The average as on the fast path.
     void average(const Vec3<T>& d1) noexcept {
-        if (pushed_ > mean_phase_ + 1) {
+        if (pushed_ > counted_ + 1)
             average_into(avg_, d1 - diff1_, alpha_min_, kCountCap);
-            if (pushed_ < kCountCap + 2) ++pushed_;
-        } else {
+        else
             start(d1);
-        }
     }
 
-    // Motion, the first sample after it, and the restart after a long motion (off the quiet path).
+    // Motion, the first sample after it, and the restart after a long motion (off the fast path).
     void disturbed(const Vec3<T>& d1, bool moving) noexcept {
-        quiet_ = false;
         if (moving) {
+            if (state_ != State::kHolding) {
+                state_ = State::kHolding;
+                held_ = 0;
+            }
             if (held_ < hold_limit_) {
                 ++held_;
                 return;
             }
-            long_motion_ = true;  // as long as the averaging time: the noise the angle sees
+            state_ = State::kLongMotion;  // as long as the averaging time: the noise the angle sees
             restarting_ = false;
             average(d1);
             return;
         }
-        held_ = 0;
-        if (long_motion_) {
-            long_motion_ = false;
+        if (state_ == State::kLongMotion) {
             restarting_ = true;
             fresh_samples_ = 0;
             fresh_ = Vec3<T>{};
         }
         if (!restarting_) {  // a short motion has ended: the average continues
-            quiet_ = true;
+            state_ = State::kQuiet;
             average(d1);
             return;
         }
         // Restart: the differences of the still samples after a long motion (the first two
         // reach back into it), averaged arithmetically; the average of the motion stays in use
         // until there are kMinSamples of them.
+        state_ = State::kRestarting;
         const int n = ++fresh_samples_ - 2;
         if (n < 1) return;
         average_into(fresh_, d1 - diff1_, T(1) / T(n), n);
@@ -170,22 +174,25 @@ private:
         avg_ = fresh_;
         pushed_ = kMinSamples + 2;  // later differences weigh in as the 201st, 202nd, ...
         restarting_ = false;
-        quiet_ = true;
+        state_ = State::kQuiet;
     }
+
+    // kQuiet and kLongMotion are 0 and 1, the motion flags for which push() takes the fast path.
+    enum class State : int { kQuiet = 0, kLongMotion = 1, kHolding = 2, kRestarting = 3 };
 
     T alpha_min_ = T(1);
     int mean_phase_ = 1;  // samples averaged arithmetically before the exponential phase
+    int counted_ = kMinSamples;  // differences counted: max(mean_phase, kMinSamples)
     int hold_limit_ = 1;  // motion samples held before a motion counts as the noise
     Vec3<T> prev1_{};
     Vec3<T> diff1_{};  // prev1 - the sample before it
     Vec3<T> avg_{};    // mean of the (clipped) squared second differences: kClipMean * 6 sigma^2
     Vec3<T> fresh_{};  // the restart's mean after a long motion
-    int pushed_ = 0;   // samples since the reset (capped): count() + 2 once there are differences
+    int pushed_ = 0;   // samples since the reset, up to counted + 2: count() + 2 once there are differences
     int held_ = 0;     // consecutive motion samples held
     int fresh_samples_ = 0;  // still samples since the restart began
-    bool long_motion_ = false;  // the current motion outlasted hold_limit
-    bool restarting_ = false;   // averaging fresh_ after a long motion
-    bool quiet_ = true;  // no motion, no restart: the fast path applies
+    State state_ = State::kQuiet;
+    bool restarting_ = false;  // a restart is under way (possibly interrupted by a short motion)
 };
 
 // Exponentially weighted mean and variance (West's update): numerically safe in float, where
