@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 #include "clino/vec.hpp"
 
@@ -78,13 +79,7 @@ public:
         if (static_cast<int>(state_) != static_cast<int>(moving)) {  // not quiet, or not the long motion
             disturbed(d1, moving);
         } else if (pushed_ > counted_ + 1) {  // past the count: exponential, the weight alpha_min
-            // One loop per operation: compilers pair x and y in vector instructions this way.
-            const Vec3<T> d = d1 - diff1_;
-            T q[3], clip[3];
-            for (int i = 0; i < 3; ++i) q[i] = d[i] * d[i];
-            for (int i = 0; i < 3; ++i) clip[i] = kClipLimit * avg_[i] + kClipFloor;
-            for (int i = 0; i < 3; ++i) q[i] = q[i] < clip[i] ? q[i] : clip[i];
-            for (int i = 0; i < 3; ++i) avg_[i] += alpha_min_ * (q[i] - avg_[i]);
+            average_into(avg_, d1 - diff1_, alpha_min_, true);
         } else {
             start(d1);
         }
@@ -104,19 +99,20 @@ public:
 private:
     static constexpr int kCountCap = 1 << 30;
 
-    // avg += a (q - avg) per axis with q = d^2, clipped once `count` differences are in it;
-    // before that q = kClipMean d^2, the unclipped square scaled to what the average keeps.
-    static void average_into(Vec3<T>& avg, const Vec3<T>& d, T a, int count) noexcept {
-        for (int i = 0; i < 3; ++i) {
-            T q = d[i] * d[i];
-            if (count > kClipFrom) {
-                const T clip = kClipLimit * avg[i] + kClipFloor;
-                q = q < clip ? q : clip;
-            } else {
-                q *= kClipMean;
-            }
-            avg[i] += a * (q - avg[i]);
+    // avg += a (q - avg) per axis with q = d^2, clipped (`clip`), or else q = kClipMean d^2, the
+    // unclipped square scaled to what the average keeps. One loop per operation: compilers
+    // pair x and y in vector instructions this way.
+    static void average_into(Vec3<T>& avg, const Vec3<T>& d, T a, bool clip) noexcept {
+        T q[3];
+        for (int i = 0; i < 3; ++i) q[i] = d[i] * d[i];
+        if (clip) {
+            T limit[3];
+            for (int i = 0; i < 3; ++i) limit[i] = kClipLimit * avg[i] + kClipFloor;
+            for (int i = 0; i < 3; ++i) q[i] = q[i] < limit[i] ? q[i] : limit[i];
+        } else {
+            for (int i = 0; i < 3; ++i) q[i] *= kClipMean;
         }
+        for (int i = 0; i < 3; ++i) avg[i] += a * (q[i] - avg[i]);
     }
 
     // The first two samples (no second difference yet), the arithmetic mean that follows and,
@@ -125,14 +121,14 @@ private:
         if (pushed_ >= 2) {
             const int count = pushed_ - 1;
             const T a = count <= mean_phase_ ? T(1) / T(count) : alpha_min_;
-            average_into(avg_, d1 - diff1_, a, count);
+            average_into(avg_, d1 - diff1_, a, count > kClipFrom);
         }
         ++pushed_;
     }
     // The average as on the fast path.
     void average(const Vec3<T>& d1) noexcept {
         if (pushed_ > counted_ + 1)
-            average_into(avg_, d1 - diff1_, alpha_min_, kCountCap);
+            average_into(avg_, d1 - diff1_, alpha_min_, true);
         else
             start(d1);
     }
@@ -169,7 +165,7 @@ private:
         state_ = State::kRestarting;
         const int n = ++fresh_samples_ - 2;
         if (n < 1) return;
-        average_into(fresh_, d1 - diff1_, T(1) / T(n), n);
+        average_into(fresh_, d1 - diff1_, T(1) / T(n), n > kClipFrom);
         if (n < kMinSamples) return;
         avg_ = fresh_;
         pushed_ = kMinSamples + 2;  // later differences weigh in as the 201st, 202nd, ...
@@ -178,7 +174,7 @@ private:
     }
 
     // kQuiet and kLongMotion are 0 and 1, the motion flags for which push() takes the fast path.
-    enum class State : int { kQuiet = 0, kLongMotion = 1, kHolding = 2, kRestarting = 3 };
+    enum class State : std::uint8_t { kQuiet = 0, kLongMotion = 1, kHolding = 2, kRestarting = 3 };
 
     T alpha_min_ = T(1);
     int mean_phase_ = 1;  // samples averaged arithmetically before the exponential phase
