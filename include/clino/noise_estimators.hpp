@@ -79,7 +79,13 @@ public:
         if (static_cast<int>(state_) != static_cast<int>(moving)) {  // not quiet, or not the long motion
             disturbed(d1, moving);
         } else if (pushed_ > counted_ + 1) {  // past the count: exponential, the weight alpha_min
-            average_into(avg_, d1 - diff1_, alpha_min_, true);
+            // average_into(avg_, d, alpha_min_, true) written out: some compilers do not inline it
+            const Vec3<T> d = d1 - diff1_;
+            T q[3], limit[3];
+            for (int i = 0; i < 3; ++i) q[i] = d[i] * d[i];
+            for (int i = 0; i < 3; ++i) limit[i] = kClipLimit * avg_[i] + kClipFloor;
+            for (int i = 0; i < 3; ++i) q[i] = q[i] < limit[i] ? q[i] : limit[i];
+            for (int i = 0; i < 3; ++i) avg_[i] += alpha_min_ * (q[i] - avg_[i]);
         } else {
             start(d1);
         }
