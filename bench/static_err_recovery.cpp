@@ -13,8 +13,10 @@
 // = asin(x) there); the scatter of theta over the seeds at each time index checks it (column
 // mc/theory, pooled from t0 + 5 s). Per condition: the lowest and highest err_deg / scatter
 // over all seeds and samples from 2 s after the motion flag last cleared (for the steps: the
-// earlier of that and 3 s after the step) to the end, the mean over the minute after the
-// disturbance, and the latest time after t0 at which some seed is outside +-30 %.
+// earlier of that and 3 s after the step; for the handling the end of the noise estimate's
+// restart, 202 samples after the flag cleared, if that is later) to the end, the mean over the
+// minute after the disturbance, and the latest time after t0 at which some seed is outside
+// +-30 %.
 //
 // Only the core's public interface is used, so the same file builds against an older tree.
 #include <cmath>
@@ -178,6 +180,12 @@ Result run(const Condition& c, int seeds) {
         for (long k = i0; k < n; ++k)
             if (motion_k[static_cast<std::size_t>(k)]) clear = k + 1 > clear ? k + 1 : clear;
         long start = clear + static_cast<long>(2 * kRate_hz);
+        if (c.kind == Kind::kHandling) {
+            // a motion longer than the noise time constant: from the end of the restart on
+            // (kMinSamples still differences after the two that reach into the motion)
+            const long restart = clear + clino::DifferenceNoiseEstimator<T>::kMinSamples + 2;
+            start = restart > start ? restart : start;
+        }
         if (c.kind == Kind::kStepSmall || c.kind == Kind::kStepLarge) {
             const long step3 = i0 + static_cast<long>(3 * kRate_hz);
             start = step3 < start ? step3 : start;

@@ -32,7 +32,8 @@ Output, one row per input row
   plane_deg  single-plane angle atan2(X, Y), [0, 360)
   up_x,up_y,up_z  unit upward vertical in the (zeroed) device frame
   err_deg    estimated 1-sigma noise of theta_deg (measured noise, filter, geometry);
-             empty until the input noise has been measured
+             empty until the input noise has been measured; the noise is measured on
+             still rows (flag 4 rows left out, outliers clipped)
   flags      sum of: 1 invalid input (NaN/empty/inf), 2 saturated (--full-scale),
              4 motion, 8 settling (filter or noise estimate not yet full),
              16 no estimate yet, 32 zeroed (angles relative to --zero-first)

@@ -103,6 +103,12 @@ void static_inclinometer_survives_junk() {
         inc.clear_zero();
         const int recovery = 60 * static_cast<int>(std::ceil(p.sample_rate_hz / p.lowpass_cutoff_hz)) + 200;
         for (int k = 0; k < recovery; ++k) inc.update(good());
+        // The noise is measured on still samples only (the estimate holds while flag 4 is set),
+        // and junk of 20 g keeps the motion flag's scatter up for a while: go on until the flag
+        // has been clear for three samples (the first second difference).
+        int still = 0;
+        for (long k = 0; k < 100000 && still < 3; ++k) still = (inc.update(good()) & kTiltMotion) ? 0 : still + 1;
+        ASSERT_EQ(still, 3) << "run " << run << ": the motion flag does not clear on still samples";
         const TiltOutput<T> o = inc.output();
         ASSERT_TRUE(std::isfinite(o.theta_rad) && std::isfinite(o.psi_rad) && std::isfinite(o.plane_rad))
             << "run " << run;
