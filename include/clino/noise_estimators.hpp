@@ -21,9 +21,9 @@ namespace clino {
 // forget them. Two defences, both O(1):
 //  * clipping — each d^2 counts at most kClipLimit times the current average (d clipped at
 //    3 sigma; the average of clipped squares of Gaussian d is kClipMean = 0.995 of their
-//    variance, corrected on reading). One outlier moves the estimate by at most 8 / tau_samples;
-//    a real rise of the noise is still followed, the average growing by up to a factor
-//    exp(8 / tau_samples) per sample.
+//    variance, corrected on reading). One second difference, however large, raises the
+//    estimate by a fraction 8 / tau_samples at most; a real rise of the noise is still
+//    followed, the average growing by up to a factor exp(8 / tau_samples) per sample.
 //  * holding — while the caller flags motion the average is left as it is (motion is no
 //    noise). A motion that lasts tau_samples is taken as the noise (the average resumes,
 //    clipped); when such a long motion ends, the average restarts from the next kMinSamples
