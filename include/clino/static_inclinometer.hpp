@@ -210,7 +210,8 @@ public:
         have_estimate_ = true;
 
         // settled() cannot turn false again before a reset (the window stays full, the
-        // low-pass variance ratio only falls, the noise count only grows): once seen, cached.
+        // low-pass variance ratio only falls, the noise estimate once ready stays ready): once
+        // seen, cached.
         if (!settled_) settled_ = settled();
         if (!settled_) flags |= kTiltSettling;
         last_flags_ = flags;
