@@ -16,10 +16,8 @@ namespace {
 
 constexpr double kSigmas = 4.0;
 
-std::string fixture_file() {
-    const std::string here = __FILE__;
-    return here.substr(0, here.find_last_of('/')) + "/fixtures/quadratic_tempco.json";
-}
+// An absolute path from the build: __FILE__ may be relative (a compiler cache's base_dir).
+std::string fixture_file() { return std::string(CLINO_SIM_TEST_FIXTURES) + "/quadratic_tempco.json"; }
 
 TEST(QuadraticTempco, ReadFromThePartFile) {
     const PartFigures f = figures_from_database(SensorDatabase::load_part_file(fixture_file()));
