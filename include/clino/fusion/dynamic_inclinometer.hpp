@@ -344,10 +344,16 @@ struct DynamicInclinometerOutput {
 // update() when asked for. `recorded`: this sample ended a filter step or (re)initialised the
 // filter, so the state after update() is a smoother record. `chained`: the record follows from
 // the previous one by the transition and prior below (false after a (re)initialisation).
+// The record is what the step did, not the model's nominal step: whatever changed P in the step
+// other than a measurement update (a variance raised, the velocity cut loose) is in the prior.
 template <typename T>
 struct FusionStep {
     bool recorded = false;
     bool chained = false;
+    // The velocity was cut loose from the tilt and bias in this step (its correlations dropped,
+    // its variance reset, at rest its value zeroed): it is drawn anew, so the rows of v in the
+    // transition are zero, and P_prior and vel_prior hold the reset velocity.
+    bool velocity_decoupled = false;
     T SG[2][3] = {};                 // de/db over the step
     T Sh = T(0);                     // dv/de
     T K[2][3] = {};                  // dv/db
@@ -460,6 +466,7 @@ public:
         if (step != nullptr) {
             step->recorded = false;
             step->chained = false;
+            step->velocity_decoupled = false;
         }
         if (!finite(in.acc_g) || !finite(in.gyr_rads) || std::isinf(in.time_s)) return reject();
         // Calibrated in the sensor frame (the gyro's): the mounting alignment of the
@@ -723,7 +730,7 @@ private:
         s_.P[idx(1, 1)] = st2;
         for (int i = 0; i < 2; ++i)
             for (int j = 2; j < kFusionStates; ++j) s_.P[idx(i, j)] = T(0);
-        reset_velocity();
+        reset_velocity(s_.P);
         s_.vel_mps[0] = s_.vel_mps[1] = T(0);
         s_.vel_var_m2s2 = T(0);
         s_.q = quaternion_from_up(a);
@@ -795,7 +802,7 @@ private:
                 if (take) {
                     const T e[3] = {nu.x * nu.x - s2, nu.y * nu.y - s3, nu.z * nu.z - s4};
                     for (int i = 0; i < 3; ++i)
-                        if (e[i] > T(0)) P[idx(2 + i, 2 + i)] += e[i];
+                        if (e[i] > T(0)) raise_variance(2 + i, e[i], step);
                 }
             } else {
                 s_.rest_reject_time_s = T(0);
@@ -811,8 +818,9 @@ private:
             const T v0 = s_.vel_mps[0] + dx[5], v1 = s_.vel_mps[1] + dx[6];
             const T sv = s_.P[idx(5, 5)] + s_.P[idx(6, 6)] + T(2) * rv;
             if (v0 * v0 + v1 * v1 > params_.gate_sigma * params_.gate_sigma * sv) {
-                reset_velocity();
+                decouple_velocity(step);
                 s_.vel_mps[0] = s_.vel_mps[1] = T(0);
+                if (step != nullptr) step->vel_prior[0] = step->vel_prior[1] = T(0);
                 dx[5] = dx[6] = T(0);
             } else {
                 scalar_update(5, -v0, rv, dx);
@@ -821,9 +829,9 @@ private:
             s_.vel_var_m2s2 = T(0);
             s_.diag.velocity_sigma_mps = params_.rest_velocity_sigma_mps;
         } else {
-            update_velocity(dx, flags);
+            update_velocity(dx, flags, step);
         }
-        if (iv.acc_samples > 0) update_accelerometer(dx, rest, flags);
+        if (iv.acc_samples > 0) update_accelerometer(dx, rest, flags, step);
 
         // ---- inject the error estimate into the nominal state ----
         // e = (-dtheta_y, dtheta_x): the Earth-frame rotation dtheta = (e_y, -e_x, 0). To first
@@ -876,7 +884,7 @@ private:
     }
 
     // The velocity prior v = 0 (coloured, adaptive); a vehicle's velocity is cut loose.
-    void update_velocity(T (&dx)[kFusionStates], std::uint16_t& flags) noexcept {
+    void update_velocity(T (&dx)[kFusionStates], std::uint16_t& flags, FusionStep<T>* step) noexcept {
         const T* P = s_.P;
         const T n0 = -s_.vel_mps[0] - dx[5];
         const T n1 = -s_.vel_mps[1] - dx[6];
@@ -886,7 +894,7 @@ private:
         const T inst = T(0.5) * (n0 * n0 + n1 * n1 - p55 - p66);
         s_.vel_var_m2s2 += s_.alpha_vel * (inst - s_.vel_var_m2s2);
         if (s_.vel_var_m2s2 > params_.velocity_max_mps * params_.velocity_max_mps) {
-            reset_velocity();  // no hand moves like this: the prior does not hold
+            decouple_velocity(step);  // no hand moves like this: the prior does not hold
             flags |= kFusionExternalAcc;
             return;
         }
@@ -900,7 +908,7 @@ private:
         const T s00 = p55 + r, s11 = p66 + r;
         const T nis = (s11 * n0 * n0 - T(2) * p56 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - p56 * p56);
         if (nis > params_.gate_sigma * params_.gate_sigma) {
-            reset_velocity();
+            decouple_velocity(step);
             flags |= kFusionExternalAcc;
             return;
         }
@@ -909,9 +917,8 @@ private:
     }
 
     // The velocity no longer says anything about tilt or bias: drop its correlations and make it
-    // as uncertain as the prior.
-    void reset_velocity() noexcept {
-        T* P = s_.P;
+    // as uncertain as the prior (in the covariance P, packed).
+    void reset_velocity(T* P) const noexcept {
         for (int i = 0; i < 5; ++i) {
             P[idx(i, 5)] = T(0);
             P[idx(i, 6)] = T(0);
@@ -922,10 +929,26 @@ private:
         P[idx(5, 6)] = T(0);
     }
 
+    // Every change of P within a filter step other than a measurement update goes through one of
+    // these two, which make the step record say it (FusionStep): the smoother takes the change
+    // as part of the prediction. That gives the posterior the filter has: raising a variance
+    // commutes with the scalar updates of the other states, and the velocity reset with those of
+    // the tilt and bias (neither reads the variance raised or the velocity's correlations).
+    void raise_variance(int i, T v, FusionStep<T>* step) noexcept {
+        s_.P[idx(i, i)] += v;
+        if (step != nullptr) step->P_prior[idx(i, i)] += v;
+    }
+    void decouple_velocity(FusionStep<T>* step) noexcept {
+        reset_velocity(s_.P);
+        if (step == nullptr) return;
+        reset_velocity(step->P_prior);
+        step->velocity_decoupled = true;
+    }
+
     // The mean specific force of the interval in the Earth frame (vibration and noise average
     // out within the period) against the tilt: its horizontal direction is e plus the external
     // acceleration.
-    void update_accelerometer(T (&dx)[kFusionStates], bool rest, std::uint16_t& flags) noexcept {
+    void update_accelerometer(T (&dx)[kFusionStates], bool rest, std::uint16_t& flags, FusionStep<T>* step) noexcept {
         const FusionInterval<T>& iv = s_.interval;
         const Vec3<T> fm = (T(1) / static_cast<T>(iv.acc_samples)) * iv.f;
         const T n2 = norm_squared(fm);
@@ -936,8 +959,8 @@ private:
         const T z1 = inv * fm.y;
         const T r0 = z0 - dx[0];
         const T r1 = z1 - dx[1];
-        T& p00 = s_.P[idx(0, 0)];
-        T& p11 = s_.P[idx(1, 1)];
+        const T& p00 = s_.P[idx(0, 0)];
+        const T& p11 = s_.P[idx(1, 1)];
         const T p01 = s_.P[idx(0, 1)];
         // White accelerometer noise averaged over the interval: ND^2 / (2 t).
         const T nd = params_.acc_noise_density_g_per_rthz;
@@ -964,8 +987,8 @@ private:
             // P_ee until the innovation is consistent, then update.
             const T excess = T(0.5) * (r0 * r0 + r1 * r1) - T(0.5) * (s00 + s11);
             if (excess > T(0)) {
-                p00 += excess;
-                p11 += excess;
+                raise_variance(0, excess, step);
+                raise_variance(1, excess, step);
                 s00 += excess;
                 s11 += excess;
                 nis = (s11 * r0 * r0 - T(2) * p01 * r0 * r1 + s00 * r1 * r1) / (s00 * s11 - p01 * p01);

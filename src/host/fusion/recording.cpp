@@ -102,12 +102,16 @@ Mat solve(const Mat& l, const Mat& b) {
     return x;
 }
 
-// F P for the transition of a step (the rows of e and v change).
+// F P for the transition of a step (the rows of e and v change). A velocity cut loose in the
+// step is drawn anew: its rows of F are zero, so nothing it learns later flows back into the
+// tilt or the bias through it.
 Mat transition_times(const FusionStep<double>& st, const Mat& p) {
     Mat r = p;
     for (int j = 0; j < kN; ++j)
         for (int i = 0; i < 2; ++i) {
-            r[5 + i][j] = p[5 + i][j] + st.Sh * p[i][j] + st.K[i][0] * p[2][j] + st.K[i][1] * p[3][j] + st.K[i][2] * p[4][j];
+            r[5 + i][j] = st.velocity_decoupled ? 0.0
+                                                : p[5 + i][j] + st.Sh * p[i][j] + st.K[i][0] * p[2][j] +
+                                                      st.K[i][1] * p[3][j] + st.K[i][2] * p[4][j];
             r[i][j] = p[i][j] + st.SG[i][0] * p[2][j] + st.SG[i][1] * p[3][j] + st.SG[i][2] * p[4][j];
         }
     return r;
