@@ -35,6 +35,7 @@ inline double angle_deg(const Vec3<double>& a, const Vec3<double>& b) {
 inline SensorSet consumer_imu(double odr_hz) {
     SensorSet s = host::sim::ideal_sensor(odr_hz);
     s.name = "consumer";
+    s.output_delay_samples = 0;  // its latency is its low-pass's (0.9 periods at a quarter of the rate)
     s.acc.noise_density_g_per_rthz = 150e-6;
     s.acc.offset_g = {0.002, -0.002, 0.002};
     s.acc.bandwidth_hz = odr_hz / 4;

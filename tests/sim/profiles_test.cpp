@@ -143,7 +143,8 @@ TEST(ProfileTruth, CsvAnglesAreTheCoreFormulasOfTheTrueUpVector) {
     const int ux = t.column("true_up_x"), qw = t.column("true_qw");
     const char* const angles[] = {"true_theta_deg", "true_psi_deg",   "true_phi_deg", "true_tilt_deg",
                                   "true_pitch_deg", "true_roll_deg", "true_plane_deg"};
-    for (const std::vector<double>& r : t.rows) {
+    for (std::size_t row = 0; row < t.rows.size(); ++row) {
+        const std::vector<double>& r = t.rows[row];
         const Vec3<double> u{r[static_cast<std::size_t>(ux)], r[static_cast<std::size_t>(ux + 1)],
                              r[static_cast<std::size_t>(ux + 2)]};
         const Quat q{r[static_cast<std::size_t>(qw)], r[static_cast<std::size_t>(qw + 1)],
@@ -157,11 +158,17 @@ TEST(ProfileTruth, CsvAnglesAreTheCoreFormulasOfTheTrueUpVector) {
             if (i >= 5) d -= 360.0 * std::round(d / 360.0);  // roll and plane wrap
             ASSERT_NEAR(d, 0.0, 1e-5) << angles[i];
         }
-        // An ideal sensor reads the truth (at rest up, moving up + lin).
-        const int ax = t.column("acc_x_g"), lx = t.column("true_lin_x_g");
-        for (int i = 0; i < 3; ++i)
-            ASSERT_NEAR(r[static_cast<std::size_t>(ax + i)],
-                        u[i] + r[static_cast<std::size_t>(lx + i)], 1e-7);
+        // An ideal sensor reads the truth one sample late (at rest up, moving up + lin): the
+        // first row reads the first state, every later one the truth of the row before.
+        const std::vector<double>& before = t.rows[row > 0 ? row - 1 : 0];
+        const int ax = t.column("acc_x_g"), lx = t.column("true_lin_x_g"), gx = t.column("gyr_x_dps"),
+                  tg = t.column("true_gyr_x_dps");
+        for (int i = 0; i < 3; ++i) {
+            const auto c = static_cast<std::size_t>(i);
+            ASSERT_NEAR(r[static_cast<std::size_t>(ax) + c],
+                        before[static_cast<std::size_t>(ux) + c] + before[static_cast<std::size_t>(lx) + c], 1e-7);
+            ASSERT_NEAR(r[static_cast<std::size_t>(gx) + c], before[static_cast<std::size_t>(tg) + c], 1e-4);
+        }
     }
     std::remove(o.output.c_str());
     ::rmdir(dir.c_str());

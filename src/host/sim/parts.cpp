@@ -106,6 +106,7 @@ SensorSet ideal_sensor(double odr_hz) {
     g.odr_hz = odr_hz;
     s.gyro = g;
     s.temp = TemperatureSensorModel{};
+    s.output_delay_samples = 1;  // perfect figures, the timing of a MEMS IMU
     s.temp_min_degc = -std::numeric_limits<double>::infinity();  // a perfect part works at any temperature
     s.temp_max_degc = std::numeric_limits<double>::infinity();
     return s;
@@ -121,6 +122,7 @@ SensorSet models_from_figures(const PartFigures& p, const PartOptions& o) {
     s.temp_min_degc = p.temp_min_degc;
     s.temp_max_degc = p.temp_max_degc;
     s.notes = p.notes;
+    s.output_delay_samples = 1;  // no latency is printed: the one period of a decimation chain
     std::vector<std::string>& miss = s.missing;
     Spread spread(o.draw, derive_seed(o.seed, Stream::kPartDraw));
 

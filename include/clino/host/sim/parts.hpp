@@ -78,6 +78,11 @@ struct SensorSet {
     std::optional<TemperatureSensorModel> temp;
     double temp_min_degc = -40.0;
     double temp_max_degc = 85.0;
+    // Output periods between the instant a reading describes and its time stamp, accelerometer
+    // and gyroscope alike: the latency of a digital part's decimation, beyond its anti-alias
+    // low-pass. The ideal and the database parts have the one period of a MEMS decimation chain
+    // (the database prints no latency; the dynamic inclinometer's gyro_delay_periods assumes it).
+    int output_delay_samples = 0;
     std::vector<std::string> missing;  // figures the part does not give (simulated as zero)
     std::vector<std::string> notes;    // how figures were read (PartFigures::notes) and ranges chosen
 };

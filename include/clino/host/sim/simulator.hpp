@@ -25,6 +25,9 @@ struct SimulatedSample {
     double temp_degc = 25.0;     // the temperature sensor's reading (the truth without one)
 };
 
+// The longest output delay a part may have (SensorSet::output_delay_samples), samples.
+inline constexpr int kMaxOutputDelaySamples = 64;
+
 // Internal steps per sample: 1 without vibration; otherwise enough for 8 internal samples
 // per period of the highest vibration frequency, so that the anti-alias filter and the
 // rectification see the vibration before it is sampled (at most kMaxOversampling).
@@ -55,8 +58,10 @@ private:
     SimulatedAccelerometer acc_;
     std::optional<SimulatedGyroscope> gyro_;
     std::optional<SimulatedTemperatureSensor> temp_;
+    // The internal steps of the last output_delay_samples + 1 samples, and their temperatures.
     std::vector<SpecificForce> force_steps_;
     std::vector<Vec3<double>> rate_steps_;
+    std::vector<double> temp_steps_;
 };
 
 }  // namespace clino::host::sim
