@@ -364,7 +364,9 @@ TEST(FusionBadInput, ATiltJumpTheGyroMissedIsCorrectedAtRest) {
     // The default 10 s of stillness, the rest detector's 1.5 s and the update: within 13 s.
     EXPECT_GT(with_reset, 0.0);
     EXPECT_LT(with_reset, 13.0);
-    EXPECT_TRUE(without < 0.0 || without > with_reset + 3.0) << without;
+    // Without the reset the update waits out the gate (reject_timeout_s) and then creeps in
+    // down-weighted: later, by how much depends on the tilt the turn left (11 s here).
+    EXPECT_TRUE(without < 0.0 || without > with_reset + 0.5) << without;
 }
 
 TEST(FusionBadInput, AccelerometerSaturationSkipsTheUpdate) {

@@ -529,7 +529,12 @@ public:
         s_.rate_rads = w;
         s_.q = renormalized(s_.q * quaternion_from_rotation_vector(dt * w));
         const Mat3<T> R = rotation_matrix(s_.q);
-        const Vec3<T> f = R * a;  // specific force in the Earth frame, g
+        // The accelerometer comes out of the same digital chain as the gyro, as late; the
+        // rectangle rule puts the integrated attitude half a period after the instant of the
+        // rate, so the accelerometer meets the attitude of half a period before:
+        // R(q exp(-w dt / 2)) a = R (a - dt / 2 w x a) to first order. Without it the tilt is
+        // pulled towards where it was half a period ago (docs/fusion.md).
+        const Vec3<T> f = R * (a - (T(0.5) * dt) * cross(w, a));  // specific force in the Earth frame, g
         s_.vel_mps[0] += kGravity_mps2<T> * dt * f.x;
         s_.vel_mps[1] += kGravity_mps2<T> * dt * f.y;
         s_.acc_g = a;
