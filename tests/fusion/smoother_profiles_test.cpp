@@ -72,6 +72,25 @@ TEST_P(SmootherOnProfile, IsNeverWorseThanTheFilter) {
     }
 }
 
+// Offline the output needs no extrapolation over the gyro's latency: the rows after it read the
+// rate of that interval. On exact readings what is left online is that extrapolation (the rate
+// changes within the lead); offline it is a tenth of it.
+TEST(FusionSmoother, LeadsOverTheLatencyWithTheLaterRates) {
+    host::sim::ProfileParams params;
+    params.duration_s = 30.0;
+    host::sim::SimulateOptions o;
+    const SensorSet sensors = host::sim::resolve_sensors(o);  // the ideal part
+    const auto rec = sim_test::run(host::sim::make_profile("rotations", params, 3), sensors, sensors.acc.odr_hz, 3);
+    std::vector<FusionSample<double>> in;
+    for (const auto& r : rec) in.push_back(sample_of<double>(r, true));
+    const double online = rms_tilt_error_deg(rec, host::filter_recording(in, host::FusionParams{}));
+    const double offline = rms_tilt_error_deg(rec, host::smooth_recording(in, host::FusionParams{}));
+    sim_test::report("online_rms_deg", online);
+    sim_test::report("offline_rms_deg", offline);
+    EXPECT_GT(online, 0.002);  // the extrapolation is there to remove
+    EXPECT_LT(offline, 0.3 * online);
+}
+
 std::vector<std::string> profile_names_of_catalog() {
     std::vector<std::string> names;
     for (const auto& p : host::sim::profile_catalog()) names.emplace_back(p.name);

@@ -45,8 +45,41 @@ FusionEstimate estimate_of(const Filter& f, std::uint16_t flags) {
     e.bias_rads = s.bias_rads;
     e.acc_g = s.acc_g;
     e.tilt_sigma_rad = f.tilt_sigma_rad();
+    e.rate_rads = s.rate_rads;
     e.flags = flags;
     return e;
+}
+
+// The time step of sample k as the filter takes it (given, from the stamps, else nominal); 0
+// when unknown.
+double sample_step_s(const std::vector<FusionSample<double>>& samples, std::size_t k, const FusionParams& p) {
+    const FusionSample<double>& s = samples[k];
+    if (s.dt_s > 0 && std::isfinite(s.dt_s)) return s.dt_s;
+    if (k > 0) {
+        const double dt = s.time_s - samples[k - 1].time_s;
+        if (dt > 0 && std::isfinite(dt)) return dt;
+    }
+    return p.sample_rate_hz > 0 ? 1.0 / p.sample_rate_hz : 0.0;
+}
+
+// The online output extrapolates the attitude over the gyro's latency with the latest rate;
+// offline the rows after it read the rate of that interval. Row k's reading describes
+// t_k - D dt, the integrated attitude t_k - (D - 1/2) dt, so the lead needs the mean rate over
+// [t_k - (D - 1/2) dt, t_k], which reading k + D / 2 + 1/4 describes (between two rows:
+// linear). False (nothing changed) when a row it needs is missing, skipped or starts anew.
+bool extrapolate_with_later_rates(const std::vector<FusionEstimate>& online, std::size_t k, double delay_periods,
+                                  double lead_s, Quaternion<double>& q) {
+    const double m = 0.5 * delay_periods + 0.25;
+    const auto j = k + static_cast<std::size_t>(std::floor(m));
+    const double frac = m - std::floor(m);
+    const std::size_t last = frac > 0 ? j + 1 : j;
+    if (last >= online.size()) return false;
+    constexpr std::uint16_t kBreak = kFusionInvalid | kFusionNoEstimate | kFusionReinitialised | kFusionGap;
+    for (std::size_t i = k + 1; i <= last; ++i)
+        if ((online[i].flags & kBreak) != 0) return false;
+    const Vec3<double> w = (1.0 - frac) * online[j].rate_rads + (frac > 0 ? frac * online[last].rate_rads : Vec3<double>{});
+    q = q * quaternion_from_rotation_vector(-lead_s * online[k].rate_rads) * quaternion_from_rotation_vector(lead_s * w);
+    return true;
 }
 
 Filter make_filter(const FusionSetup& setup) {
@@ -236,10 +269,16 @@ std::vector<FusionEstimate> smooth_recording(const std::vector<FusionSample<doub
     }
 
     // Every row takes the correction of the record it was propagated from (the error state
-    // changes little within a filter period).
+    // changes little within a filter period), and the lead over the latency from the rates after it.
+    const std::vector<FusionEstimate> online = out;
     for (std::size_t k = 0; k < out.size(); ++k) {
         if (record_of[k] < 0 || (out[k].flags & kFusionNoEstimate) != 0) continue;
         const auto j = static_cast<std::size_t>(record_of[k]);
+        const double step = (out[k].flags & kFusionInvalid) == 0 ? sample_step_s(samples, k, setup.params) : 0.0;
+        if (step > 0) {
+            const double lead_s = (setup.params.gyro_delay_periods - 0.5) * step;
+            extrapolate_with_later_rates(online, k, setup.params.gyro_delay_periods, lead_s, out[k].q);
+        }
         out[k].q = normalized(tilt_rotation(d[j][0], d[j][1]) * out[k].q);
         out[k].up = up_in_sensor(out[k].q);
         out[k].bias_rads = rec[j].bias + Vec3<double>{d[j][2], d[j][3], d[j][4]};

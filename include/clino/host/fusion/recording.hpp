@@ -19,6 +19,7 @@ struct FusionEstimate {
     Vec3<double> bias_rads{};
     Vec3<double> acc_g{};       // calibrated accelerometer of the last accepted sample
     double tilt_sigma_rad = 0;  // predicted RMS tilt error
+    Vec3<double> rate_rads{};   // bias-corrected rate the output was extrapolated with
     std::uint16_t flags = 0;
 };
 
