@@ -6,12 +6,18 @@
 //   up(t)   = (sin th0, cos th0 sin phi(t), cos th0 cos phi(t)),  phi(t) = phi0 + w clamp(t - 2, 0, 3)
 //             (a turn about sensor x by a turns the fixed up vector by -a in the sensor frame,
 //             which adds a to roll = atan2(up_y, up_z));
+//   readings: the gyro the mean rate over the step before the stamp, the accelerometer up at
+//             the middle of that step, the instant the gyro reading describes (one digital
+//             chain: the filter compares the accelerometer with that instant, docs/fusion.md;
+//             after the skipped row the step is two rows long);
 //   output  = the attitude led by (gyro_delay_periods - 1/2) steps at the row's rate
 //             (docs/fusion.md: q_out = q exp(w (delay - 1/2) dt)): roll phi(t) + (d - 1/2) dt w;
+//             offline at the rate the rows after it read (for d = 1: 1/4 of the row's and 3/4
+//             of the next row's, the mean rate over the lead);
 //   q       = q_first * (cos(a/2), sin(a/2), 0, 0), a = the roll turned since the first row (the
 //             heading of q is arbitrary, so q is checked relative to the first row, and through
 //             its third row, which must be the up columns);
-//   lin     = the reading up(t) minus the output's up; bias 0; pitch th0.
+//   lin     = the accelerometer reading minus the output's up; bias 0; pitch th0.
 //
 // Data consistent to 10 digits leave the filter nothing to correct, so its output is exact to
 // the printed digits; the lead (0.15 deg during the turn) is 750 times the tolerance.
@@ -41,6 +47,9 @@ constexpr int kNoGyroRow = 0;       // empty gyro field: no estimate yet (flags 
 constexpr int kSkippedRow = 350;    // empty acc_x in the turn: skipped, the estimate held (flag 1)
 
 double time_of(int k) { return k / kRateHz; }
+// The instant the accelerometer of row k describes: the middle of the step since the row before
+// the filter takes (two rows after the skipped one).
+double acc_time_of(int k) { return time_of(k) - (k == kSkippedRow + 1 ? 1.0 : 0.5) / kRateHz; }
 double roll_of(double t) { return kRoll0 + kRate * std::fmin(std::fmax(t - kTurnStart, 0.0), kTurnEnd - kTurnStart); }
 // The gyro reading at a row: the mean rate over the step before its time stamp.
 double rate_of(double t) { return t > kTurnStart + 1e-9 && t <= kTurnEnd + 1e-9 ? kRate : 0.0; }
@@ -64,7 +73,7 @@ std::string input_csv(Spelling spelling) {
     char line[512];
     for (int k = 0; k < kRows; ++k) {
         const double t = time_of(k);
-        const V3 a = up_of(roll_of(t));
+        const V3 a = up_of(roll_of(acc_time_of(k)));
         char acc_x[64];
         std::snprintf(acc_x, sizeof acc_x, "%.10g", a.x / acc_unit);
         char gyr_x[64];
@@ -120,7 +129,7 @@ constexpr Tolerance kSingle{1e-3, 2e-5};  // measured: 1.1e-4 deg, 1.9e-6
 enum Col { kTime, kQw, kQx, kQy, kQz, kUpX, kUpY, kUpZ, kRoll, kPitch, kLinX, kLinY, kLinZ, kBiasX, kBiasY, kBiasZ, kErr, kFlags };
 
 // Checks every row of an output against the closed form, for a gyro delay of `delay` periods.
-void expect_truth(const std::string& out, double delay, Tolerance tol) {
+void expect_truth(const std::string& out, double delay, Tolerance tol, bool offline = false) {
     const auto rows = split_csv(out);
     ASSERT_EQ(rows.size(), static_cast<std::size_t>(kRows + 1));
     ASSERT_EQ(rows[0].size(), 18u);
@@ -151,13 +160,17 @@ void expect_truth(const std::string& out, double delay, Tolerance tol) {
             roll_out = previous_roll;
         } else {
             // The first estimate has no rate yet, hence no lead.
-            const double lead = k == 1 ? 0.0 : (delay - 0.5) * (t - last_valid_t) * rate_of(t);
+            // Offline (delay 1): the rate of the lead from this row and the next, when the next
+            // is a valid row.
+            const bool next_valid = k + 1 < kRows && k + 1 != kSkippedRow;
+            const double w = offline && next_valid ? 0.25 * rate_of(t) + 0.75 * rate_of(time_of(k + 1)) : rate_of(t);
+            const double lead = k == 1 ? 0.0 : (delay - 0.5) * (t - last_valid_t) * w;
             roll_out = roll_of(t) + lead;
             last_valid_t = t;
         }
         previous_roll = roll_out;
         const V3 up = up_of(roll_out);
-        const V3 reading = up_of(roll_of(k == kSkippedRow ? time_of(k - 1) : t));
+        const V3 reading = up_of(roll_of(acc_time_of(k == kSkippedRow ? k - 1 : k)));
         EXPECT_NEAR(num(r[kUpX]), up.x, tol.unit);
         EXPECT_NEAR(num(r[kUpY]), up.y, tol.unit);
         EXPECT_NEAR(num(r[kUpZ]), up.z, tol.unit);
@@ -250,7 +263,7 @@ TEST(GoldenFuse, OfflineSmootherMatchesTheClosedForm) {
     InputFile in(Spelling::kBroad);
     const Result r = run("fuse '" + in.path + "' --offline");
     ASSERT_EQ(r.status, 0) << r.err;
-    expect_truth(r.out, 1.0, kDouble);
+    expect_truth(r.out, 1.0, kDouble, true);
 }
 
 TEST(GoldenFuse, SinglePrecisionMatchesTheClosedFormWithinFloatResolution) {
