@@ -60,6 +60,7 @@ enum class FusionConfigError : std::uint8_t {
     kSampleRate,  // sample_rate_hz is negative, NaN or infinite
     kBiasSigma,   // gyro_bias_sigma_max_rads < gyro_bias_sigma_init_rads
     kSaturation,  // saturation_fraction outside (0, 1]
+    kRange,       // a parameter outside its stated range (fusion_param_ranges())
 };
 
 inline const char* describe(FusionConfigError e) noexcept {
@@ -70,6 +71,7 @@ inline const char* describe(FusionConfigError e) noexcept {
         case FusionConfigError::kSampleRate: return "sample rate must be 0 (from time stamps) or a positive number of Hz";
         case FusionConfigError::kBiasSigma: return "gyro_bias_sigma_max must be at least gyro_bias_sigma_init";
         case FusionConfigError::kSaturation: return "saturation fraction must lie in (0, 1]";
+        case FusionConfigError::kRange: return "outside the parameter's stated range (docs/fusion.md, Parameters)";
     }
     return "unknown error";
 }
@@ -90,8 +92,9 @@ constexpr int fusion_index(int i, int j) noexcept {
 template <typename T>
 constexpr T kGravity_mps2 = T(9.80665);
 
-// Every parameter: unit in the name, default, range, and why the default (docs/fusion.md has the
-// table). None depends on the sample rate.
+// Every parameter: unit in the name, default, the range it was chosen for, and why the default
+// (docs/fusion.md has the table). The range configure() accepts is fusion_param_ranges() below.
+// None depends on the sample rate.
 template <typename T>
 struct DynamicInclinometerParams {
     // ---- gyroscope ----
@@ -123,6 +126,12 @@ struct DynamicInclinometerParams {
     T gyro_full_scale_rads = T(0);
     // 1 sigma of the unknown rate beyond the full scale while saturated, rad/s. Default 200 deg/s.
     T gyro_saturation_excess_rads = T(200) * kRadPerDeg<T>;
+    // A rate that jumps by more than this from the last accepted sample, and that the next
+    // sample does not repeat, is a spike (a bit error, a glitch on the bus): the sample is
+    // refused (flag invalid). A real step in the rate is taken one sample later. Default 10 rad/s
+    // (573 deg/s in one sample: a hand turns 500 rad/s^2 at most, 5 rad/s in a 100 Hz period).
+    // 0: no check.
+    T gyro_spike_rads = T(10);
 
     // ---- accelerometer ----
     // White noise density, g/sqrt(Hz). Default 300 ug/sqrt(Hz) (consumer IMUs: 70-400). Range (0, 0.01].
@@ -230,6 +239,73 @@ struct DynamicInclinometerParams {
     T init_tilt_sigma_rad = T(10) * kRadPerDeg<T>;
 };
 
+// The accepted range of a parameter, in the struct's units: lo <= value <= hi, or exactly 0 where
+// zero_is_off (a check that 0 switches off). configure() refuses anything else; across these
+// ranges, ends included, every output stays finite (tests/fuzz/estimators_fuzz_test.cpp draws
+// the parameters from them). The ranges are wide: a value no part or motion needs, but no more
+// than the arithmetic of the filter stands (1e200 squared is no longer a number).
+template <typename T>
+struct FusionParamRange {
+    T DynamicInclinometerParams<T>::*field;
+    T lo;
+    T hi;
+    bool zero_is_off;
+};
+
+inline constexpr int kFusionParamRanges = 43;
+
+template <typename T>
+const FusionParamRange<T>* fusion_param_ranges() noexcept {
+    using P = DynamicInclinometerParams<T>;
+    constexpr T d = kRadPerDeg<T>;
+    static constexpr FusionParamRange<T> r[kFusionParamRanges] = {
+        {&P::gyro_noise_density_rads_per_rthz, T(1e-5) * d, T(1) * d, false},
+        {&P::gyro_bias_walk_rads_per_rts, T(0), T(1) * d, false},
+        {&P::gyro_bias_sigma_init_rads, T(1e-4) * d, T(100) * d, false},
+        {&P::gyro_bias_sigma_max_rads, T(1e-4) * d, T(100) * d, false},
+        {&P::gyro_scale_noise_per_rthz, T(0), T(0.1), false},
+        {&P::gyro_delay_periods, T(0), T(5), false},
+        {&P::gyro_full_scale_rads, T(10) * d, T(1e4), true},
+        {&P::gyro_saturation_excess_rads, T(0), T(1e4) * d, false},
+        {&P::gyro_spike_rads, T(0.1), T(1e4), true},
+        {&P::acc_noise_density_g_per_rthz, T(1e-7), T(0.01), false},
+        {&P::acc_full_scale_g, T(1), T(255), true},
+        {&P::acc_offset_sigma_g, T(0), T(0.1), false},
+        {&P::saturation_fraction, T(0.5), T(1), false},
+        {&P::ext_acc_floor_g, T(1e-4), T(1), false},
+        {&P::ext_acc_time_constant_s, T(0.01), T(100), false},
+        {&P::ext_acc_correlation_time_s, T(1e-3), T(10), false},
+        {&P::ext_acc_flag_g, T(0), T(10), false},
+        {&P::gate_sigma, T(1), T(1000), false},
+        {&P::reject_timeout_s, T(0.01), T(3600), false},
+        {&P::velocity_sigma_mps, T(1e-3), T(100), false},
+        {&P::velocity_correlation_time_s, T(1e-3), T(100), false},
+        {&P::velocity_time_constant_s, T(0.01), T(1000), false},
+        {&P::motion_frequency_hz, T(0.01), T(100), false},
+        {&P::rest_velocity_sigma_mps, T(1e-4), T(1), false},
+        {&P::velocity_max_mps, T(0.01), T(1000), false},
+        {&P::rest_min_duration_s, T(0.05), T(60), false},
+        {&P::rest_filter_time_constant_s, T(0.01), T(10), false},
+        {&P::rest_gyro_deviation_rads, T(0), T(100) * d, false},
+        {&P::rest_acc_deviation_g, T(0), T(1), false},
+        {&P::rest_acc_drift_g, T(0), T(1), false},
+        {&P::rest_rate_rads, T(0), T(100) * d, false},
+        {&P::rest_tilt_rad, T(0), T(90) * d, false},
+        {&P::tilt_reset_still_s, T(0.1), T(1e6), false},
+        {&P::tilt_reset_rate_rads, T(0), T(10) * d, false},
+        {&P::temp_time_constant_s, T(0.01), T(1000), false},
+        {&P::tempco_sigma_rads_per_degc, T(0), T(1) * d, false},
+        {&P::tempco_memory_s, T(1), T(1e7), false},
+        {&P::tempco_min_spread_degc, T(0), T(100), false},
+        {&P::tempco_sample_interval_s, T(0.01), T(3600), false},
+        {&P::sample_rate_hz, T(0.1), T(1e5), true},
+        {&P::max_gap_s, T(1e-4), T(3600), false},
+        {&P::filter_period_s, T(1e-4), T(0.05), false},
+        {&P::init_tilt_sigma_rad, T(0.1) * d, T(180) * d, false},
+    };
+    return r;
+}
+
 // One input sample. Sensor frame; the accelerometer reads +1 g on the axis pointing up.
 template <typename T>
 struct FusionSample {
@@ -239,7 +315,8 @@ struct FusionSample {
     T temp_degc = std::numeric_limits<T>::quiet_NaN();   // die temperature, degC; NaN: none
     // The time since the previous sample, s, when the caller knows it better than a difference of
     // time stamps (a float time stamp beyond ~1 h has too few digits for a 1 ms step; an MCU has
-    // its timer). When finite and > 0 it is used, and time_s is only carried.
+    // its timer). When finite it is used, and time_s is only carried (<= 0: the sample is not
+    // after the last accepted one, as a late stamp).
     T dt_s = std::numeric_limits<T>::quiet_NaN();
 };
 
@@ -324,6 +401,17 @@ struct DynamicInclinometerState {
     // them (the clock-restart rule of update()).
     std::uint8_t behind_count = 0;
     T behind_time_s = T(0);
+    // Faults (docs/fusion.md, Time, gaps, bad samples): the raw readings of the last sample in
+    // and the raw rate of the last one accepted, a gyro jump held back as a possible spike, and
+    // a tilt re-initialised after a gap that no rest has confirmed yet.
+    Vec3<T> acc_in_g{};
+    Vec3<T> gyr_in_rads{};
+    Vec3<T> gyr_accepted_rads{};
+    Vec3<T> spike_rads{};
+    bool spike_pending = false;
+    bool acc_repeated = false;
+    T stuck_moved_g = T(0);  // how far the gyro has turned a repeating accelerometer reading
+    bool tilt_unconfirmed = false;
 };
 
 // Everything the user reads per sample.
@@ -409,7 +497,18 @@ public:
         if (!(p.sample_rate_hz >= T(0)) || !std::isfinite(p.sample_rate_hz)) return FusionConfigError::kSampleRate;
         if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) return FusionConfigError::kBiasSigma;
         if (!(p.saturation_fraction > T(0) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
-        return FusionConfigError::kNone;
+        return in_ranges(p) ? FusionConfigError::kNone : FusionConfigError::kRange;
+    }
+
+    // Every parameter within fusion_param_ranges() (false for NaN).
+    static bool in_ranges(const Params& p) noexcept {
+        const FusionParamRange<T>* r = fusion_param_ranges<T>();
+        for (int i = 0; i < kFusionParamRanges; ++i) {
+            const T v = p.*(r[i].field);
+            if (r[i].zero_is_off && v == T(0)) continue;
+            if (!(v >= r[i].lo && v <= r[i].hi)) return false;
+        }
+        return true;
     }
 
     // Forgets everything learned (tilt, bias, rest, temperature slope); keeps the parameters,
@@ -466,12 +565,13 @@ public:
         // calibration maps to the device frame, which this filter does not use.
         const Vec3<T> a = calibrated_ ? calibration_.apply_sensor(in.acc_g, in.temp_degc) : in.acc_g;
         if (!plausible(a) || !plausible_rate(in.gyr_rads)) return reject();
+        if (faulty(in)) return reject();
 
         // Time step: given, from the time stamps, else one nominal period.
         const bool stamped = !std::isnan(in.time_s);
         T dt = T(0);
         if (s_.initialised) {
-            if (in.dt_s > T(0) && std::isfinite(in.dt_s)) dt = in.dt_s;
+            if (std::isfinite(in.dt_s)) dt = in.dt_s;
             else if (stamped && !std::isnan(s_.time_s)) dt = in.time_s - s_.time_s;
             else if (params_.sample_rate_hz > T(0)) dt = T(1) / params_.sample_rate_hz;
             else return reject();  // no way to know the step
@@ -490,6 +590,7 @@ public:
             }
         }
         s_.behind_count = 0;
+        s_.gyr_accepted_rads = in.gyr_rads;
         const T new_time = stamped ? in.time_s : s_.time_s + dt;  // NaN stays NaN without stamps
 
         if (!s_.initialised || dt > params_.max_gap_s) {
@@ -499,18 +600,23 @@ public:
                 const T q = params_.gyro_bias_walk_rads_per_rts * params_.gyro_bias_walk_rads_per_rts * gap_s;
                 for (int i = 2; i < 5; ++i) add_bias_variance(i, q);
             }
+            const T ext_var_before = s_.ext_var_g2;
             if (!initialise(a, in)) return reject();
+            s_.tilt_unconfirmed = gap;  // one sample after a gap may be taken in motion
+            if (gap) widen_reinitialised_tilt(a, ext_var_before);
             s_.time_s = new_time;
             s_.flags = static_cast<std::uint16_t>(kFusionReinitialised | (gap ? kFusionGap : 0));
             if (step != nullptr) step->recorded = true;
             return s_.flags;
         }
         s_.time_s = new_time;
+        const T nominal_dt = s_.sample_dt_s;
+        const bool missed = nominal_dt > T(0) && dt > T(1.5) * nominal_dt;  // samples missing before this one
         if (std::fabs(dt - s_.sample_dt_s) > s_.sample_dt_s * T(1.0 / 256.0)) update_sample_coefficients(dt);
-        std::uint16_t flags = 0;
+        std::uint16_t flags = missed ? kFusionGap : std::uint16_t{0};
 
         // Saturation, on the raw readings (clipping happens in the sensor).
-        const bool acc_sat = saturated(in.acc_g, params_.acc_full_scale_g);
+        const bool acc_sat = saturated(in.acc_g, params_.acc_full_scale_g) || acc_stuck(in.acc_g, dt);
         const bool gyr_sat = saturated(in.gyr_rads, params_.gyro_full_scale_rads);
         if (acc_sat) flags |= kFusionAccSaturated;
         if (gyr_sat) flags |= kFusionGyroSaturated;
@@ -519,6 +625,7 @@ public:
 
         // ---- nominal state: attitude and velocity ----
         const Vec3<T> w = in.gyr_rads - s_.bias_rads;
+        const T missed_tilt_var = missed ? missed_rotation_variance(dt, nominal_dt, w) : T(0);
         s_.rate_rads = w;
         s_.q = renormalized(s_.q * quaternion_from_rotation_vector(dt * w));
         const Mat3<T> R = rotation_matrix(s_.q);
@@ -529,7 +636,7 @@ public:
 
         // ---- the error transition of this sample, accumulated ----
         FusionInterval<T>& iv = s_.interval;
-        T q_tilt = s_.q_gyro + s_.q_scale * norm_squared(w);
+        T q_tilt = s_.q_gyro + s_.q_scale * norm_squared(w) + missed_tilt_var;
         if (gyr_sat) {
             // The rate beyond the full scale is unknown and persists: its angle grows
             // linearly, so the variance follows (excess * t_sat)^2.
@@ -563,7 +670,7 @@ public:
         T tilt_off2 = std::numeric_limits<T>::infinity();  // squared angle between it and the estimate
         if (!acc_sat && n2 >= ScalarTraits<T>::kTinyNormSquared) {
             const T inv = T(1) / std::sqrt(n2);
-            tilt_off2 = inv * inv * (f.x * f.x + f.y * f.y);
+            tilt_off2 = f.z > T(0) ? inv * inv * (f.x * f.x + f.y * f.y) : T(4);  // beyond 90 deg: off
             const T m = n2 * inv - T(1);  // |a| - 1 g
             const T m2 = m * m;
             iv.f = iv.f + f;
@@ -576,6 +683,13 @@ public:
 
         // ---- rest ----
         const bool rest = detect_rest(in.gyr_rads, a, tilt_off2, acc_sat || gyr_sat, dt);
+        if (rest && s_.tilt_unconfirmed) {
+            const std::uint16_t confirmed = confirm_tilt(in);
+            if (confirmed != 0) {
+                if (step != nullptr) step->recorded = true;
+                return confirmed;
+            }
+        }
         if (rest) {
             flags |= kFusionRest;
             iv.gyr_rest = iv.gyr_rest + in.gyr_rads;
@@ -586,6 +700,8 @@ public:
 
         // ---- filter step: covariance and measurement updates, once per period ----
         if (iv.time_s >= params_.filter_period_s - T(0.5) * dt) filter_step(rest, step);
+        // The output's gyro lead and the next sample's coefficients are for the rate, not the gap.
+        if (missed) update_sample_coefficients(nominal_dt);
         flags |= s_.step_flags;
         s_.flags = flags;
         return flags;
@@ -628,7 +744,8 @@ public:
     T tilt_sigma_rad() const noexcept {
         const T so = calibrated_ && calibration_.offset_sigma_g > T(0) ? calibration_.offset_sigma_g
                                                                       : params_.acc_offset_sigma_g;
-        const T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * so * so;
+        T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * so * so;
+        if (s_.tilt_unconfirmed) v += params_.init_tilt_sigma_rad * params_.init_tilt_sigma_rad;
         return v > T(0) ? std::sqrt(v) : T(0);
     }
 
@@ -664,6 +781,120 @@ private:
     }
     std::uint16_t reject() noexcept {
         s_.flags = static_cast<std::uint16_t>(kFusionInvalid | (s_.initialised ? 0 : kFusionNoEstimate));
+        return s_.flags;
+    }
+
+    // ---- faults (docs/fusion.md, Time, gaps, bad samples) ----
+    // A sample that must not be used at all: a gyro spike, or a frozen reading. Remembers the
+    // raw readings of every sample in.
+    bool faulty(const FusionSample<T>& in) noexcept {
+        const bool first = !s_.initialised;
+        const bool repeated = !first && in.acc_g.x == s_.acc_in_g.x && in.acc_g.y == s_.acc_in_g.y &&
+                              in.acc_g.z == s_.acc_in_g.z && in.gyr_rads.x == s_.gyr_in_rads.x &&
+                              in.gyr_rads.y == s_.gyr_in_rads.y && in.gyr_rads.z == s_.gyr_in_rads.z;
+        s_.acc_repeated = !first && in.acc_g.x == s_.acc_in_g.x && in.acc_g.y == s_.acc_in_g.y &&
+                          in.acc_g.z == s_.acc_in_g.z;
+        s_.acc_in_g = in.acc_g;
+        s_.gyr_in_rads = in.gyr_rads;
+        if (first) return false;
+        // Frozen: both sensors bit for bit the previous sample while the gyro says the sensor
+        // turns (a stalled bus or logger repeating its last sample; a noisy reading never
+        // repeats on six axes). A still, noise-free reading repeats by nature and does no harm.
+        const T dev = params_.rest_gyro_deviation_rads;
+        if (repeated && norm_squared(in.gyr_rads - s_.bias_rads) > dev * dev) return true;
+        return gyro_spike(in.gyr_rads);
+    }
+
+    // A rate more than gyro_spike_rads from the last accepted one is held back (refused); the
+    // next sample near it makes the jump real (taken from then on), one back near the old rate
+    // makes it a spike.
+    bool gyro_spike(const Vec3<T>& w) noexcept {
+        const T lim = params_.gyro_spike_rads;
+        if (!(lim > T(0))) return false;
+        const T lim2 = lim * lim;
+        const bool pending = s_.spike_pending;
+        s_.spike_pending = false;
+        if (norm_squared(w - s_.gyr_accepted_rads) <= lim2) return false;
+        if (pending && norm_squared(w - s_.spike_rads) <= lim2) return false;
+        s_.spike_pending = true;
+        s_.spike_rads = w;
+        return true;
+    }
+
+    // A stuck accelerometer: the reading bit for bit the previous one while the gyro, since the
+    // reading first repeated, has turned it by enough to move it 2 mg (more than the step of any accelerometer's least significant
+    // bit). Not used for tilt, as a saturated one.
+    bool acc_stuck(const Vec3<T>& acc, T dt) noexcept {
+        if (!s_.acc_repeated) {
+            s_.stuck_moved_g = T(0);
+            return false;
+        }
+        s_.stuck_moved_g += dt * std::sqrt(norm_squared(cross(s_.rate_rads, acc)));
+        return s_.stuck_moved_g > T(0.002);
+    }
+
+    // Samples missing within a step (a short gap below max_gap_s, refused samples): the
+    // integration holds this sample's rate over the whole step, but the rates of the missing
+    // ones are unknown. Their angle error: the change of the rate over the gap (a linear
+    // interpolation, half of it) plus what an angular acceleration of the motion's size (2 pi
+    // motion_frequency_hz times the rate) may do within it, per horizontal axis half of it.
+    T missed_rotation_variance(T dt, T nominal_dt, const Vec3<T>& w) const noexcept {
+        const T missed = dt - nominal_dt;
+        const T w_now = norm_squared(w);
+        const T w_before = norm_squared(s_.rate_rads);
+        const T w_max = std::sqrt(w_now > w_before ? w_now : w_before);
+        const T accel = T(2) * kPi<T> * params_.motion_frequency_hz * w_max;
+        const T angle = T(0.5) * std::sqrt(norm_squared(w - s_.rate_rads)) * missed + T(0.125) * accel * missed * missed;
+        return T(0.5) * angle * angle;
+    }
+
+    // Beyond 60 deg between the measured up vector and the estimate, the horizontal part of the
+    // unit vector (the sine of the angle) hardly grows with the angle, and beyond 90 deg it
+    // shrinks: an estimate upside down would look right. There the measurement is the rotation
+    // vector instead, the horizontal direction scaled to the angle itself.
+    static void far_tilt_measurement(const Vec3<T>& fm, T& z0, T& z1) noexcept {
+        const T h2 = fm.x * fm.x + fm.y * fm.y;
+        if (fm.z > T(0) && T(4) * fm.z * fm.z >= h2 + fm.z * fm.z) return;  // within 60 deg
+        const T h = std::sqrt(h2);
+        const T angle = std::atan2(h, fm.z);
+        if (h > T(0)) {
+            z0 = angle * fm.x / h;
+            z1 = angle * fm.y / h;
+        } else {
+            z0 = angle;  // exactly upside down: any horizontal axis
+            z1 = T(0);
+        }
+    }
+
+    // A tilt taken from one sample after a gap is off by the external acceleration of that
+    // sample: at least | |a| - 1 g |, and in a motion as shaky as the one before the gap three
+    // sigma of it. The tilt variance grows by the angle that acceleration can tilt the reading.
+    void widen_reinitialised_tilt(const Vec3<T>& a, T ext_var_before) noexcept {
+        const T m = std::fabs(std::sqrt(norm_squared(a)) - T(1));
+        const T e = m + T(3) * std::sqrt(ext_var_before > T(0) ? ext_var_before : T(0));
+        const T angle = e >= T(1) ? kPi<T> / T(2) : std::asin(e);
+        const T v = T(0.5) * angle * angle;
+        s_.P[idx(0, 0)] += v;
+        s_.P[idx(1, 1)] += v;
+    }
+
+    // The first rest after a re-initialisation: the accelerometer, averaged over the quiet
+    // samples, is right. A tilt that disagrees with it by more than the gate re-initialises on
+    // that mean (returns the flags of this sample); one that agrees is confirmed (returns 0).
+    std::uint16_t confirm_tilt(const FusionSample<T>& in) noexcept {
+        s_.tilt_unconfirmed = false;
+        const Vec3<T> mean = s_.rest_acc_lp;
+        const T n2 = norm_squared(mean);
+        if (!(n2 >= ScalarTraits<T>::kTinyNormSquared)) return 0;
+        const Vec3<T> u = up_in_sensor(s_.q);
+        const T c = dot(u, mean);
+        const T off2 = norm_squared(cross(u, mean)) / n2;  // sin^2 of the angle
+        const T g = params_.gate_sigma;
+        const T floor = params_.ext_acc_floor_g;
+        const T allowed2 = g * g * (s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * floor * floor);
+        if (c > T(0) && off2 <= allowed2) return 0;
+        if (!initialise(mean, in)) return 0;
+        s_.flags = static_cast<std::uint16_t>(kFusionReinitialised | kFusionRest);
         return s_.flags;
     }
 
@@ -833,7 +1064,8 @@ private:
         if (dx[0] != T(0) || dx[1] != T(0)) {
             const Quaternion<T> c{T(1), T(0.5) * dx[1], T(-0.5) * dx[0], T(0)};
             const T big = dx[0] * dx[0] + dx[1] * dx[1];
-            s_.q = big < T(1e-6) ? renormalized(c * s_.q) : normalized(c * s_.q);
+            s_.q = big < T(1e-6) ? renormalized(c * s_.q)
+                                 : normalized(quaternion_from_rotation_vector(Vec3<T>{dx[1], -dx[0], T(0)}) * s_.q);
         }
         s_.bias_rads = s_.bias_rads + Vec3<T>{dx[2], dx[3], dx[4]};
         s_.vel_mps[0] += dx[5];
@@ -932,8 +1164,9 @@ private:
         if (!(n2 >= ScalarTraits<T>::kTinyNormSquared)) return;  // a free fall: no direction
         const T inv = T(1) / std::sqrt(n2);
         const T m = n2 * inv - T(1);  // |mean a| - 1 g
-        const T z0 = inv * fm.x;
-        const T z1 = inv * fm.y;
+        T z0 = inv * fm.x;
+        T z1 = inv * fm.y;
+        far_tilt_measurement(fm, z0, z1);
         const T r0 = z0 - dx[0];
         const T r1 = z1 - dx[1];
         T& p00 = s_.P[idx(0, 0)];
@@ -947,7 +1180,9 @@ private:
         // is none beyond the floor: a large innovation there is a tilt error.
         const T m2 = m * m;
         const T from_innovation = T(0.5) * (r0 * r0 + r1 * r1 - p00 - p11) - r_white;
-        const T v_inst = rest ? T(0) : (from_innovation > m2 ? from_innovation : m2);
+        // An unconfirmed tilt (after a gap) may be off by anything: its innovation is no
+        // measure of the external acceleration, |a| - 1 g alone is.
+        const T v_inst = rest ? T(0) : (from_innovation > m2 && !s_.tilt_unconfirmed ? from_innovation : m2);
         s_.ext_var_g2 += s_.alpha_ext * (v_inst - s_.ext_var_g2);
         const T floor2 = params_.ext_acc_floor_g * params_.ext_acc_floor_g;
         T v_ext = s_.ext_var_g2 > floor2 ? s_.ext_var_g2 : floor2;
@@ -959,9 +1194,11 @@ private:
         const T gate2 = params_.gate_sigma * params_.gate_sigma;
         T s00 = p00 + r_meas, s11 = p11 + r_meas;
         T nis = (s11 * r0 * r0 - T(2) * p01 * r0 * r1 + s00 * r1 * r1) / (s00 * s11 - p01 * p01);
-        if (rest && nis > gate2) {
+        const bool tilt_suspect = rest || s_.tilt_unconfirmed;
+        if (tilt_suspect && nis > gate2) {
             // At rest the accelerometer is right: the tilt is off by more than P says. Raise
-            // P_ee until the innovation is consistent, then update.
+            // P_ee until the innovation is consistent, then update. So after a gap until a
+            // rest confirms the tilt: one sample, perhaps shaken, is no better a tilt.
             const T excess = T(0.5) * (r0 * r0 + r1 * r1) - T(0.5) * (s00 + s11);
             if (excess > T(0)) {
                 p00 += excess;
@@ -978,7 +1215,7 @@ private:
         d.test_ratio = nis / gate2;
         d.ext_acc_sigma_g = std::sqrt(v_ext);
         d.fused = false;
-        if (nis > gate2 && !rest) {
+        if (nis > gate2 && !tilt_suspect) {
             s_.reject_time_s += iv.time_s;
             if (s_.reject_time_s < params_.reject_timeout_s) {
                 flags |= kFusionRejected;
@@ -1051,7 +1288,7 @@ private:
         const T rate2 = norm_squared(s_.rest_gyro_lp - s_.bias_rads);
         if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < p.rest_rate_rads * p.rest_rate_rads + T(9) * tr_bias))
             return false;
-        if (s_.rest_tilt_ok_s >= p.rest_min_duration_s) return true;
+        if (s_.rest_tilt_ok_s >= p.rest_min_duration_s || s_.tilt_unconfirmed) return true;
         // Still for long, and the rate surely near zero: the accelerometer is right (above).
         return s_.rest_time_s >= p.tilt_reset_still_s &&
                rate2 + T(9) * tr_bias < p.tilt_reset_rate_rads * p.tilt_reset_rate_rads;

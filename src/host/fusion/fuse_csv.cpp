@@ -103,10 +103,18 @@ void run_online(const FuseCsvOptions& o, const FusionParams& p, SensorCsvReader&
         f.set_temperature_model(o.gyro_temperature);
     }
     long index = 0;
+    // The step is computed here, in double, from the stamps as read: a float stamp beyond
+    // 2^15 s has too few digits for a 1 ms step (the core then takes dt_s and only carries
+    // time_s). A step <= 0 is passed as such: the core refuses the sample as a late one.
+    double last_accepted_s = std::nan("");
     // The cheap read-outs only: roll and pitch (the trigonometry of output()) are computed once,
     // on the writing thread.
     auto push = [&](const SensorRow& row) {
-        const std::uint16_t flags = f.update(sample_of<T>(row));
+        FusionSample<T> s = sample_of<T>(row);
+        if (std::isfinite(row.time_s) && std::isfinite(last_accepted_s))
+            s.dt_s = static_cast<T>(row.time_s - last_accepted_s);
+        const std::uint16_t flags = f.update(s);
+        if ((flags & kFusionInvalid) == 0 && std::isfinite(row.time_s)) last_accepted_s = row.time_s;
         count(sum, flags);
         FuseRow r{};
         r.time_s = has_time ? row.time_s : static_cast<double>(index) / o.odr_hz;

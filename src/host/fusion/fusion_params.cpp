@@ -29,6 +29,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
     X("gyro_full_scale_dps", "deg/s", gyro_full_scale_rads, kDeg, "gyro full scale; 0: no over-range check")         \
     X("gyro_saturation_excess_dps", "deg/s", gyro_saturation_excess_rads, kDeg,                                       \
       "1 sigma of the unknown rate beyond the full scale")                                                           \
+    X("gyro_spike_dps", "deg/s", gyro_spike_rads, kDeg, "rate jump that the next sample does not repeat: a spike; 0: no check") \
     X("acc_noise_density_ug_per_rthz", "ug/sqrt(Hz)", acc_noise_density_g_per_rthz, 1e-6,                            \
       "accelerometer white noise")                                                                                   \
     X("acc_full_scale_g", "g", acc_full_scale_g, 1.0, "accelerometer full scale; 0: no saturation check")           \
@@ -72,6 +73,17 @@ std::vector<FusionParamInfo> make_table() {
 #undef CLINO_ROW
     t.push_back({"learn_tempco", "0/1", "learn the bias-vs-temperature slope online", nullptr, 1.0});
     return t;
+}
+
+// " (range LO..HI UNIT[, or 0: off])" in the units of the files, from the core's table.
+std::string range_text(const FusionParamInfo& info) {
+    const FusionParamRange<double>* r = fusion_param_ranges<double>();
+    for (int k = 0; k < kFusionParamRanges; ++k) {
+        if (r[k].field != info.field) continue;
+        return fmt::format(" (range {:.6g} to {:.6g} {}{})", r[k].lo / info.to_core, r[k].hi / info.to_core, info.unit,
+                           r[k].zero_is_off ? ", or 0: off" : "");
+    }
+    return "";
 }
 
 std::string names() {
@@ -163,7 +175,8 @@ void check_fusion_params(const FusionParams& p) {
         one.*i.field = p.*i.field;
         const FusionConfigError ei = DynamicInclinometer<double>::validate(one);
         if (ei != FusionConfigError::kNone && ei != FusionConfigError::kBiasSigma)  // that one is a pair
-            throw UsageError(fmt::format("fusion parameter {} = {:.9g}: {}", i.name, get_fusion_param(p, i), describe(ei)));
+            throw UsageError(fmt::format("fusion parameter {} = {:.9g}: {}{}", i.name, get_fusion_param(p, i),
+                                         describe(ei), range_text(i)));
     }
     throw UsageError(std::string("fusion parameters: ") + describe(e));  // a combination, e.g. max < init
 }
