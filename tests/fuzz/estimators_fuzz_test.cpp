@@ -117,6 +117,36 @@ void static_inclinometer_survives_junk() {
 TEST(EstimatorsFuzz, StaticInclinometerDouble) { static_inclinometer_survives_junk<double>(); }
 TEST(EstimatorsFuzz, StaticInclinometerFloat) { static_inclinometer_survives_junk<float>(); }
 
+// Parameters drawn from the whole accepted range (fusion_param_ranges()): each one left at its
+// default half of the time, else at an end of its range (or 0 where 0 switches a check off) a
+// quarter of the time, else log-uniformly within it.
+template <typename T>
+DynamicInclinometerParams<T> drawn_params(std::mt19937_64& rng) {
+    DynamicInclinometerParams<T> p;
+    const FusionParamRange<T>* r = fusion_param_ranges<T>();
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < kFusionParamRanges; ++i) {
+        const double pick = u(rng);
+        if (pick < 0.5) continue;
+        const double lo = double(r[i].lo), hi = double(r[i].hi);
+        double v;
+        if (pick < 0.625) v = lo;
+        else if (pick < 0.75) v = r[i].zero_is_off && u(rng) < 0.5 ? 0.0 : hi;
+        else {
+            const double a = lo > 0 ? lo : hi * 1e-6;  // log-uniform needs a positive floor
+            v = std::exp(std::log(a) + u(rng) * (std::log(hi) - std::log(a)));
+            if (lo == 0 && u(rng) < 0.2) v = 0;
+        }
+        T t = T(v);
+        if (t < r[i].lo) t = r[i].lo;  // the rounding of a float end
+        if (t > r[i].hi) t = r[i].hi;
+        p.*(r[i].field) = t;
+    }
+    if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) p.gyro_bias_sigma_max_rads = p.gyro_bias_sigma_init_rads;
+    p.learn_tempco = u(rng) < 0.5;
+    return p;
+}
+
 template <typename T>
 void dynamic_inclinometer_survives_junk() {
     const long runs = std::max(20L, clino_fuzz::cases() / 80);
@@ -124,9 +154,12 @@ void dynamic_inclinometer_survives_junk() {
     Junk<T> junk{rng};
     for (long run = 0; run < runs; ++run) {
         DynamicInclinometer<T> f;
-        DynamicInclinometerParams<T> p;
-        p.sample_rate_hz = junk.chance(2) ? T(100) : T(0);  // with and without a nominal rate
-        ASSERT_EQ(f.configure(p), FusionConfigError::kNone);
+        // One run in three draws every parameter from its whole accepted range; there only finite
+        // outputs are asked (an accepted parameter must work, not necessarily well).
+        const bool drawn = (run % 3) == 2;
+        DynamicInclinometerParams<T> p = drawn ? drawn_params<T>(rng) : DynamicInclinometerParams<T>{};
+        if (!drawn) p.sample_rate_hz = junk.chance(2) ? T(100) : T(0);  // with and without a nominal rate
+        ASSERT_EQ(f.configure(p), FusionConfigError::kNone) << "run " << run;
         const double pitch = std::uniform_real_distribution<double>(-1.2, 1.2)(rng);
         const double roll = std::uniform_real_distribution<double>(-1.2, 1.2)(rng);
         const Vec3<T> up = up_at<T>(pitch, roll);
@@ -145,7 +178,7 @@ void dynamic_inclinometer_survives_junk() {
         // (single samples of +-16 g, +-40 rad/s, 10 % of the time). They may teach the filter a
         // wrong bias, so only finiteness is asked there; after corrupt values alone (NaN, Inf,
         // beyond any sensor, broken clocks) the tilt must also come back.
-        const bool wild = (run % 2) == 1;
+        const bool wild = (run % 2) == 1 || drawn;
         for (int k = 0; k < 1500; ++k) {
             FusionSample<T> s = good();
             if (junk.chance(10)) {
@@ -173,6 +206,7 @@ void dynamic_inclinometer_survives_junk() {
         ASSERT_TRUE(std::isfinite(o.q.w) && std::isfinite(o.up.x) && std::isfinite(o.up.y) && std::isfinite(o.up.z))
             << "run " << run;
         for (T v : f.state().P) ASSERT_TRUE(std::isfinite(v)) << "run " << run;
+        ASSERT_TRUE(std::isfinite(o.tilt_sigma_rad)) << "run " << run;
         const double qn = double(o.q.w) * double(o.q.w) + double(o.q.x) * double(o.q.x) +
                           double(o.q.y) * double(o.q.y) + double(o.q.z) * double(o.q.z);
         EXPECT_NEAR(qn, 1.0, 1e-4) << "run " << run;

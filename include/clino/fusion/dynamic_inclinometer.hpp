@@ -71,7 +71,7 @@ inline const char* describe(FusionConfigError e) noexcept {
         case FusionConfigError::kSampleRate: return "sample rate must be 0 (from time stamps) or a positive number of Hz";
         case FusionConfigError::kBiasSigma: return "gyro_bias_sigma_max must be at least gyro_bias_sigma_init";
         case FusionConfigError::kSaturation: return "saturation fraction must lie in (0, 1]";
-        case FusionConfigError::kRange: return "outside the parameter's stated range (docs/fusion.md, Parameters)";
+        case FusionConfigError::kRange: return "outside the stated range";
     }
     return "unknown error";
 }

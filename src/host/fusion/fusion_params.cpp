@@ -75,12 +75,12 @@ std::vector<FusionParamInfo> make_table() {
     return t;
 }
 
-// " (range LO..HI UNIT[, or 0: off])" in the units of the files, from the core's table.
+// " LO to HI UNIT[, or 0: off]" in the units of the files, from the core's table.
 std::string range_text(const FusionParamInfo& info) {
     const FusionParamRange<double>* r = fusion_param_ranges<double>();
     for (int k = 0; k < kFusionParamRanges; ++k) {
         if (r[k].field != info.field) continue;
-        return fmt::format(" (range {:.6g} to {:.6g} {}{})", r[k].lo / info.to_core, r[k].hi / info.to_core, info.unit,
+        return fmt::format(" {:.6g} to {:.6g} {}{}", r[k].lo / info.to_core, r[k].hi / info.to_core, info.unit,
                            r[k].zero_is_off ? ", or 0: off" : "");
     }
     return "";
@@ -176,7 +176,8 @@ void check_fusion_params(const FusionParams& p) {
         const FusionConfigError ei = DynamicInclinometer<double>::validate(one);
         if (ei != FusionConfigError::kNone && ei != FusionConfigError::kBiasSigma)  // that one is a pair
             throw UsageError(fmt::format("fusion parameter {} = {:.9g}: {}{}", i.name, get_fusion_param(p, i),
-                                         describe(ei), range_text(i)));
+                                         describe(ei), ei == FusionConfigError::kRange ? range_text(i)
+                                                                                      : " (range" + range_text(i) + ")"));
     }
     throw UsageError(std::string("fusion parameters: ") + describe(e));  // a combination, e.g. max < init
 }
