@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "clino/host/fusion/broad.hpp"
+#include "clino/host/fusion/recording.hpp"
 #include "fusion_support.hpp"
 
 namespace clino::fusion_test {
@@ -322,6 +324,122 @@ TEST(FusionFault, AReinitialisationUpsideDownIsCorrectedAtTheNextRest) {
                 worst_honesty, rest_err);
     EXPECT_LT(worst_honesty, 1.0);
     EXPECT_LT(rest_err, 0.5);
+}
+
+
+// ---- BROAD (Laidig et al. 2021, CC BY 4.0): the cases of the issue on real motion ----------
+
+struct BroadFault {
+    std::string trial;  // file name prefix
+    std::string name;
+    double t0_s, t1_s;  // the fault
+    double rest0_s, rest1_s;  // the next rest (the trial's moving mask)
+    std::function<void(std::vector<FusionSample<double>>&, std::vector<std::size_t>&)> inject;
+};
+
+// Per fault: online and offline against the undisturbed runs, the distance at the next rest, and
+// the honesty of err_deg while off.
+void check_broad(const BroadFault& f) {
+    const auto paths = host::broad_trial_paths(host::broad_dir(CLINO_TEST_BROAD_DIR));
+    std::string path;
+    for (const auto& p : paths)
+        if (p.find("/" + f.trial) != std::string::npos) path = p;
+    if (path.empty()) GTEST_SKIP() << "BROAD trial " << f.trial << " not found in " << CLINO_TEST_BROAD_DIR;
+    const host::BroadTrial t = host::load_broad_trial(path);
+    std::vector<FusionSample<double>> clean;
+    for (const auto& r : t.rows) clean.push_back({r.time_s, r.acc_g, r.gyr_rads, r.temp_degc});
+    std::vector<FusionSample<double>> bad = clean;
+    std::vector<std::size_t> row(clean.size());
+    for (std::size_t i = 0; i < row.size(); ++i) row[i] = i;
+    f.inject(bad, row);
+    for (int offline = 0; offline < 2; ++offline) {
+        const auto ref = offline ? host::smooth_recording(clean, host::FusionParams{})
+                                 : host::filter_recording(clean, host::FusionParams{});
+        const auto est = offline ? host::smooth_recording(bad, host::FusionParams{})
+                                 : host::filter_recording(bad, host::FusionParams{});
+        double rest_off = 0, worst_ratio = 0, max_off = 0, last_off = f.t1_s;
+        for (std::size_t i = 0; i < est.size(); ++i) {
+            const double tt = t.rows[row[i]].time_s;
+            ASSERT_TRUE(std::isfinite(est[i].up.x) && std::isfinite(est[i].tilt_sigma_rad)) << f.name << " " << tt;
+            if (tt < f.t0_s || tt > f.rest1_s) continue;
+            const double off = angle_deg(ref[row[i]].up, est[i].up);
+            max_off = std::fmax(max_off, off);
+            if (off > 0.5) last_off = tt;
+            if (tt > f.rest0_s + 2.0) rest_off = std::fmax(rest_off, off);
+            const Vec3<double> truth = t.true_up[row[i]];
+            if ((est[i].flags & kFusionInvalid) == 0 && !std::isnan(truth.x) && tt > f.t0_s + 0.05) {
+                const double err = host::inclination_error_deg(truth, est[i].up);
+                worst_ratio = std::fmax(worst_ratio, (err - 1.0) / (est[i].tilt_sigma_rad * kDeg));
+            }
+        }
+        std::printf("[ fault ] BROAD %s %-32s %s recovery %6.2f s  max off %7.2f deg  at the next rest %5.2f deg  worst (error-1)/err_deg %5.2f\n",
+                    f.trial.c_str(), f.name.c_str(), offline ? "offline" : "online ", last_off - f.t1_s, max_off,
+                    rest_off, worst_ratio);
+        EXPECT_LT(rest_off, 0.5) << f.name << (offline ? " offline" : " online");
+        if (!offline) {
+            EXPECT_LT(worst_ratio, 3.0) << f.name;
+        }
+    }
+}
+
+void broad_rows(std::vector<FusionSample<double>>& s, double t0, double t1,
+                const std::function<void(FusionSample<double>&)>& fn) {
+    for (auto& x : s)
+        if (x.time_s >= t0 && x.time_s < t1) fn(x);
+}
+
+void broad_remove(std::vector<FusionSample<double>>& s, std::vector<std::size_t>& row, double t0, double t1) {
+    std::vector<FusionSample<double>> ks;
+    std::vector<std::size_t> kr;
+    for (std::size_t i = 0; i < s.size(); ++i)
+        if (s[i].time_s < t0 || s[i].time_s >= t1) {
+            ks.push_back(s[i]);
+            kr.push_back(row[i]);
+        }
+    s = ks;
+    row = kr;
+}
+
+TEST(FusionFaultBroad, AccelerometerNanInFastMotion) {
+    check_broad({"18_", "acc NaN 45-47 s", 45, 47, 63.5, 74.7, [](auto& s, auto&) {
+                     broad_rows(s, 45, 47, [](FusionSample<double>& x) { x.acc_g.z = std::nan(""); });
+                 }});
+    check_broad({"18_", "rows 45-47 s removed", 45, 47, 63.5, 74.7, [](auto& s, auto& r) { broad_remove(s, r, 45, 47); }});
+    check_broad({"18_", "0.2 s gap at 45 s", 45, 45.2, 63.5, 74.7, [](auto& s, auto& r) { broad_remove(s, r, 45, 45.2); }});
+}
+
+TEST(FusionFaultBroad, FrozenAndStuckInMotion) {
+    check_broad({"08_", "acc+gyro frozen 45-46 s", 45, 46, 65.5, 75.9, [](auto& s, auto&) {
+                     FusionSample<double> held{};
+                     bool have = false;
+                     broad_rows(s, 45, 46, [&](FusionSample<double>& x) {
+                         if (have) {
+                             x.acc_g = held.acc_g;
+                             x.gyr_rads = held.gyr_rads;
+                         } else {
+                             held = x;
+                             have = true;
+                         }
+                     });
+                 }});
+    check_broad({"18_", "acc stuck 45-47 s", 45, 47, 63.5, 74.7, [](auto& s, auto&) {
+                     Vec3<double> held{};
+                     bool have = false;
+                     broad_rows(s, 45, 47, [&](FusionSample<double>& x) {
+                         if (!have) held = x.acc_g;
+                         have = true;
+                         x.acc_g = held;
+                     });
+                 }});
+}
+
+TEST(FusionFaultBroad, GyroSpikesAndClockJumps) {
+    check_broad({"18_", "gyro spike 40 rad/s at rest", 100, 100.01, 95, 105.2, [](auto& s, auto&) {
+                     broad_rows(s, 100, 100.0035, [](FusionSample<double>& x) { x.gyr_rads.x += 40.0; });
+                 }});
+    check_broad({"18_", "clock +100 s at 45 s", 45, 45.01, 63.5, 74.7, [](auto& s, auto&) {
+                     broad_rows(s, 45, 1e9, [](FusionSample<double>& x) { x.time_s += 100.0; });
+                 }});
 }
 
 }  // namespace

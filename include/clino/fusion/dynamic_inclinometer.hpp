@@ -412,6 +412,7 @@ struct DynamicInclinometerState {
     bool acc_repeated = false;
     T stuck_moved_g = T(0);  // how far the gyro has turned a repeating accelerometer reading
     bool tilt_unconfirmed = false;
+    T unconfirmed_var_rad2 = T(0);  // what err_deg adds until then: the re-initialisation's own tilt variance
 };
 
 // Everything the user reads per sample.
@@ -626,6 +627,7 @@ public:
         // ---- nominal state: attitude and velocity ----
         const Vec3<T> w = in.gyr_rads - s_.bias_rads;
         const T missed_tilt_var = missed ? missed_rotation_variance(dt, nominal_dt, w) : T(0);
+        if (missed) unconfirm_after_missed(missed_tilt_var);
         s_.rate_rads = w;
         s_.q = renormalized(s_.q * quaternion_from_rotation_vector(dt * w));
         const Mat3<T> R = rotation_matrix(s_.q);
@@ -745,7 +747,7 @@ public:
         const T so = calibrated_ && calibration_.offset_sigma_g > T(0) ? calibration_.offset_sigma_g
                                                                       : params_.acc_offset_sigma_g;
         T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * so * so;
-        if (s_.tilt_unconfirmed) v += params_.init_tilt_sigma_rad * params_.init_tilt_sigma_rad;
+        if (s_.tilt_unconfirmed) v += s_.unconfirmed_var_rad2;
         return v > T(0) ? std::sqrt(v) : T(0);
     }
 
@@ -835,17 +837,30 @@ private:
 
     // Samples missing within a step (a short gap below max_gap_s, refused samples): the
     // integration holds this sample's rate over the whole step, but the rates of the missing
-    // ones are unknown. Their angle error: the change of the rate over the gap (a linear
-    // interpolation, half of it) plus what an angular acceleration of the motion's size (2 pi
-    // motion_frequency_hz times the rate) may do within it, per horizontal axis half of it.
+    // ones are unknown. Their angle error: half the change of the rate over the gap (a linear
+    // interpolation), plus the rotation itself times the part of a motion cycle the gap spans
+    // (pi motion_frequency_hz times its length, at most 1: within a short gap a rate of the
+    // motion's frequency changes little, over half a cycle it may reverse). Per horizontal
+    // axis half of it.
     T missed_rotation_variance(T dt, T nominal_dt, const Vec3<T>& w) const noexcept {
         const T missed = dt - nominal_dt;
         const T w_now = norm_squared(w);
         const T w_before = norm_squared(s_.rate_rads);
         const T w_max = std::sqrt(w_now > w_before ? w_now : w_before);
-        const T accel = T(2) * kPi<T> * params_.motion_frequency_hz * w_max;
-        const T angle = T(0.5) * std::sqrt(norm_squared(w - s_.rate_rads)) * missed + T(0.125) * accel * missed * missed;
+        const T cycle = kPi<T> * params_.motion_frequency_hz * missed;
+        const T angle = T(0.5) * std::sqrt(norm_squared(w - s_.rate_rads)) * missed +
+                        w_max * missed * (cycle < T(1) ? cycle : T(1));
         return T(0.5) * angle * angle;
+    }
+
+    // Missing samples that may hide more tilt than a re-initialisation starts with leave the
+    // tilt as unknown as one: unconfirmed until a rest, err_deg keeping that variance.
+    void unconfirm_after_missed(T missed_tilt_var) noexcept {
+        const T init2 = params_.init_tilt_sigma_rad * params_.init_tilt_sigma_rad;
+        if (!(T(2) * missed_tilt_var > init2)) return;
+        const T v = T(2) * missed_tilt_var + init2;
+        if (!s_.tilt_unconfirmed || v > s_.unconfirmed_var_rad2) s_.unconfirmed_var_rad2 = v;
+        s_.tilt_unconfirmed = true;
     }
 
     // Beyond 60 deg between the measured up vector and the estimate, the horizontal part of the
@@ -869,6 +884,9 @@ private:
     // A tilt taken from one sample after a gap is off by the external acceleration of that
     // sample: at least | |a| - 1 g |, and in a motion as shaky as the one before the gap three
     // sigma of it. The tilt variance grows by the angle that acceleration can tilt the reading.
+    // Until a rest confirms the tilt, err_deg keeps this variance and init_tilt_sigma_rad on top
+    // of the filter's: in a motion that shakes the accelerometer so, its updates cannot find the
+    // tilt either.
     void widen_reinitialised_tilt(const Vec3<T>& a, T ext_var_before) noexcept {
         const T m = std::fabs(std::sqrt(norm_squared(a)) - T(1));
         const T e = m + T(3) * std::sqrt(ext_var_before > T(0) ? ext_var_before : T(0));
@@ -876,6 +894,7 @@ private:
         const T v = T(0.5) * angle * angle;
         s_.P[idx(0, 0)] += v;
         s_.P[idx(1, 1)] += v;
+        s_.unconfirmed_var_rad2 = T(2) * v + params_.init_tilt_sigma_rad * params_.init_tilt_sigma_rad;
     }
 
     // The first rest after a re-initialisation: the accelerometer, averaged over the quiet

@@ -120,6 +120,7 @@ struct Record {
     Vec3<double> bias;
     double vel[2];
     double P[kFusionPacked];
+    double unconfirmed_var = 0;  // a re-initialisation no rest has confirmed: err_deg keeps it (as online)
 };
 
 // The Earth-frame rotation of a tilt correction e: dtheta = (e_y, -e_x, 0).
@@ -162,6 +163,7 @@ std::vector<FusionEstimate> smooth_recording(const std::vector<FusionSample<doub
             r.vel[0] = s.vel_mps[0];
             r.vel[1] = s.vel_mps[1];
             std::copy(std::begin(s.P), std::end(s.P), std::begin(r.P));
+            r.unconfirmed_var = s.tilt_unconfirmed ? s.unconfirmed_var_rad2 : 0.0;
             rec.push_back(r);
         }
         record_of[k] = static_cast<long>(rec.size()) - 1;
@@ -230,6 +232,10 @@ std::vector<FusionEstimate> smooth_recording(const std::vector<FusionSample<doub
         const double tr = Ps[0][0] + Ps[1][1] + offset_var;
         sigma[j] = tr > 0 ? std::sqrt(tr) : 0.0;
     }
+
+    // Smoothing within a stretch that no rest has confirmed cannot tell the tilt either.
+    for (std::size_t j = 0; j < n; ++j)
+        if (rec[j].unconfirmed_var > 0) sigma[j] = std::sqrt(sigma[j] * sigma[j] + rec[j].unconfirmed_var);
 
     // Every row takes the correction of the record it was propagated from (the error state
     // changes little within a filter period).
