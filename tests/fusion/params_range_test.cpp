@@ -1,4 +1,4 @@
-// Every parameter of the dynamic inclinometer has a stated range (fusion_param_ranges()), and
+// Every parameter of the dynamic inclinometer has a stated range (fusion_param_range()), and
 // configure(), `--set` and `--params` enforce it: both ends are accepted, just beyond is refused
 // with the range in the message, and the filter works at every end (finite outputs on a record
 // with motion, rests and bad samples).
@@ -21,34 +21,42 @@ using Range = FusionParamRange<T>;
 
 // The parameters with `field` at `value`, the bias sigmas kept in order (a property of the pair).
 template <typename T>
-DynamicInclinometerParams<T> with(T DynamicInclinometerParams<T>::*field, T value) {
+DynamicInclinometerParams<T> with(const Range<T>& r, T value) {
     DynamicInclinometerParams<T> p;
-    p.*field = value;
-    if (field == &DynamicInclinometerParams<T>::gyro_bias_sigma_max_rads && p.gyro_bias_sigma_init_rads > value)
-        p.gyro_bias_sigma_init_rads = value;
-    if (field == &DynamicInclinometerParams<T>::gyro_bias_sigma_init_rads && p.gyro_bias_sigma_max_rads < value)
-        p.gyro_bias_sigma_max_rads = value;
+    T& field = fusion_param_value(p, r);
+    field = value;
+    if (&field == &p.gyro_bias_sigma_max_rads && p.gyro_bias_sigma_init_rads > value) p.gyro_bias_sigma_init_rads = value;
+    if (&field == &p.gyro_bias_sigma_init_rads && p.gyro_bias_sigma_max_rads < value) p.gyro_bias_sigma_max_rads = value;
     return p;
 }
 
+// The offset of a field of the double parameters, as the ranges hold it.
+std::size_t offset_of(double DynamicInclinometerParams<double>::*field) {
+    const DynamicInclinometerParams<double> p{};
+    return static_cast<std::size_t>(reinterpret_cast<const unsigned char*>(&(p.*field)) -
+                                    reinterpret_cast<const unsigned char*>(&p));
+}
+
 TEST(FusionParamRanges, DefaultsLieInTheirRanges) {
-    const Range<double>* r = fusion_param_ranges<double>();
+    FusionParamRange<double> r[kFusionParamRanges];
+    for (int k = 0; k < kFusionParamRanges; ++k) r[k] = fusion_param_range<double>(k);
     const DynamicInclinometerParams<double> d;
     for (int i = 0; i < kFusionParamRanges; ++i) {
-        const double v = d.*(r[i].field);
+        const double v = fusion_param_value(d, r[i]);
         EXPECT_TRUE((r[i].zero_is_off && v == 0) || (v >= r[i].lo && v <= r[i].hi)) << i;
         EXPECT_LT(r[i].lo, r[i].hi) << i;
     }
 }
 
 TEST(FusionParamRanges, EveryFileParameterHasOneRange) {
-    const Range<double>* r = fusion_param_ranges<double>();
+    FusionParamRange<double> r[kFusionParamRanges];
+    for (int k = 0; k < kFusionParamRanges; ++k) r[k] = fusion_param_range<double>(k);
     std::set<int> used;
     for (const auto& info : host::fusion_param_table()) {
         if (info.field == nullptr) continue;  // learn_tempco: 0 or 1
         int found = -1;
         for (int i = 0; i < kFusionParamRanges; ++i)
-            if (r[i].field == info.field) found = i;
+            if (r[i].offset == offset_of(info.field)) found = i;
         EXPECT_GE(found, 0) << info.name << " has no range";
         used.insert(found);
     }
@@ -57,19 +65,20 @@ TEST(FusionParamRanges, EveryFileParameterHasOneRange) {
 
 template <typename T>
 void ends_are_accepted_and_beyond_refused() {
-    const Range<T>* r = fusion_param_ranges<T>();
+    FusionParamRange<T> r[kFusionParamRanges];
+    for (int k = 0; k < kFusionParamRanges; ++k) r[k] = fusion_param_range<T>(k);
     for (int i = 0; i < kFusionParamRanges; ++i) {
         const T lo = r[i].lo, hi = r[i].hi;
-        EXPECT_EQ(DynamicInclinometer<T>::validate(with(r[i].field, lo)), FusionConfigError::kNone) << i;
-        EXPECT_EQ(DynamicInclinometer<T>::validate(with(r[i].field, hi)), FusionConfigError::kNone) << i;
+        EXPECT_EQ(DynamicInclinometer<T>::validate(with(r[i], lo)), FusionConfigError::kNone) << i;
+        EXPECT_EQ(DynamicInclinometer<T>::validate(with(r[i], hi)), FusionConfigError::kNone) << i;
         const T below = lo > T(0) ? lo * T(0.999) : T(-1e-6);
-        EXPECT_NE(DynamicInclinometer<T>::validate(with(r[i].field, below)), FusionConfigError::kNone) << i;
-        EXPECT_NE(DynamicInclinometer<T>::validate(with(r[i].field, hi * T(1.001))), FusionConfigError::kNone) << i;
-        EXPECT_NE(DynamicInclinometer<T>::validate(with(r[i].field, std::numeric_limits<T>::quiet_NaN())),
+        EXPECT_NE(DynamicInclinometer<T>::validate(with(r[i], below)), FusionConfigError::kNone) << i;
+        EXPECT_NE(DynamicInclinometer<T>::validate(with(r[i], hi * T(1.001))), FusionConfigError::kNone) << i;
+        EXPECT_NE(DynamicInclinometer<T>::validate(with(r[i], std::numeric_limits<T>::quiet_NaN())),
                   FusionConfigError::kNone)
             << i;
         if (r[i].zero_is_off) {
-            EXPECT_EQ(DynamicInclinometer<T>::validate(with(r[i].field, T(0))), FusionConfigError::kNone) << i;
+            EXPECT_EQ(DynamicInclinometer<T>::validate(with(r[i], T(0))), FusionConfigError::kNone) << i;
         }
     }
 }
@@ -104,11 +113,12 @@ void works_at_every_end() {
         parts.lever_arm_m = {0.08, -0.05, 0.03};
         return simulate(parts, consumer_imu(100.0), 100.0, 61);
     }();
-    const Range<T>* r = fusion_param_ranges<T>();
+    FusionParamRange<T> r[kFusionParamRanges];
+    for (int k = 0; k < kFusionParamRanges; ++k) r[k] = fusion_param_range<T>(k);
     for (int i = 0; i < kFusionParamRanges; ++i) {
         for (T v : {r[i].lo, r[i].hi}) {
             DynamicInclinometer<T> f;
-            ASSERT_EQ(f.configure(with(r[i].field, v)), FusionConfigError::kNone) << i;
+            ASSERT_EQ(f.configure(with(r[i], v)), FusionConfigError::kNone) << i;
             std::uint16_t seen = 0;
             for (std::size_t k = 0; k < rec.size(); ++k) {
                 if (k >= 400 && k < 420) continue;  // a 0.2 s gap

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "clino/fusion/dynamic_inclinometer.hpp"
 #include "clino/static_inclinometer.hpp"
@@ -117,13 +118,14 @@ void static_inclinometer_survives_junk() {
 TEST(EstimatorsFuzz, StaticInclinometerDouble) { static_inclinometer_survives_junk<double>(); }
 TEST(EstimatorsFuzz, StaticInclinometerFloat) { static_inclinometer_survives_junk<float>(); }
 
-// Parameters drawn from the whole accepted range (fusion_param_ranges()): each one left at its
+// Parameters drawn from the whole accepted range (fusion_param_range()): each one left at its
 // default half of the time, else at an end of its range (or 0 where 0 switches a check off) a
 // quarter of the time, else log-uniformly within it.
 template <typename T>
 DynamicInclinometerParams<T> drawn_params(std::mt19937_64& rng) {
     DynamicInclinometerParams<T> p;
-    const FusionParamRange<T>* r = fusion_param_ranges<T>();
+    FusionParamRange<T> r[kFusionParamRanges];
+    for (int k = 0; k < kFusionParamRanges; ++k) r[k] = fusion_param_range<T>(k);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (int i = 0; i < kFusionParamRanges; ++i) {
         const double pick = u(rng);
@@ -140,7 +142,7 @@ DynamicInclinometerParams<T> drawn_params(std::mt19937_64& rng) {
         T t = T(v);
         if (t < r[i].lo) t = r[i].lo;  // the rounding of a float end
         if (t > r[i].hi) t = r[i].hi;
-        p.*(r[i].field) = t;
+        fusion_param_value(p, r[i]) = t;
     }
     if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) p.gyro_bias_sigma_max_rads = p.gyro_bias_sigma_init_rads;
     p.learn_tempco = u(rng) < 0.5;

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -60,7 +61,7 @@ enum class FusionConfigError : std::uint8_t {
     kSampleRate,  // sample_rate_hz is negative, NaN or infinite
     kBiasSigma,   // gyro_bias_sigma_max_rads < gyro_bias_sigma_init_rads
     kSaturation,  // saturation_fraction outside (0, 1]
-    kRange,       // a parameter outside its stated range (fusion_param_ranges())
+    kRange,       // a parameter outside its stated range (fusion_param_range())
 };
 
 inline const char* describe(FusionConfigError e) noexcept {
@@ -93,7 +94,7 @@ template <typename T>
 constexpr T kGravity_mps2 = T(9.80665);
 
 // Every parameter: unit in the name, default, the range it was chosen for, and why the default
-// (docs/fusion.md has the table). The range configure() accepts is fusion_param_ranges() below.
+// (docs/fusion.md has the table). The range configure() accepts is fusion_param_range() below.
 // None depends on the sample rate.
 template <typename T>
 struct DynamicInclinometerParams {
@@ -246,7 +247,7 @@ struct DynamicInclinometerParams {
 // than the arithmetic of the filter stands (1e200 squared is no longer a number).
 template <typename T>
 struct FusionParamRange {
-    T DynamicInclinometerParams<T>::*field;
+    std::size_t offset;  // of the field in DynamicInclinometerParams<T> (fusion_param_value())
     T lo;
     T hi;
     bool zero_is_off;
@@ -254,56 +255,101 @@ struct FusionParamRange {
 
 inline constexpr int kFusionParamRanges = 43;
 
+namespace detail {
+// A range end in one byte (the table is flash on an MCU): 0 is zero, else m 10^e with m = 1, 2
+// or 5 (bits 7-6: 1, 2, 3), e + 12 in bits 5-1, bit 0: in degrees (the value times pi/180).
+constexpr std::uint8_t rc(int m, int e, bool degrees = false) {
+    return static_cast<std::uint8_t>(((m == 1 ? 1 : m == 2 ? 2 : 3) << 6) | ((e + 12) << 1) | (degrees ? 1 : 0));
+}
+
 template <typename T>
-const FusionParamRange<T>* fusion_param_ranges() noexcept {
+T range_end(std::uint8_t c) noexcept {
+    if (c == 0) return T(0);
+    const int m = c >> 6;
+    T v = m == 1 ? T(1) : (m == 2 ? T(2) : T(5));
+    for (int e = ((c >> 1) & 31) - 12; e != 0; e += e > 0 ? -1 : 1) v = e > 0 ? v * T(10) : v / T(10);
+    return (c & 1) != 0 ? v * kRadPerDeg<T> : v;
+}
+
+// An entry: the field's index in the struct (its offset / sizeof(T), bits 5-0; bit 7: zero
+// switches the check off) and the two ends.
+struct FusionRangeCode {
+    std::uint8_t field, lo, hi;
+};
+
+constexpr std::uint8_t range_field(std::size_t offset, std::size_t size, bool zero_is_off) {
+    return static_cast<std::uint8_t>(offset / size | (zero_is_off ? 0x80u : 0u));
+}
+
+template <typename T>
+const FusionRangeCode* fusion_range_codes() noexcept {
     using P = DynamicInclinometerParams<T>;
-    constexpr T d = kRadPerDeg<T>;
-    static constexpr FusionParamRange<T> r[kFusionParamRanges] = {
-        {&P::gyro_noise_density_rads_per_rthz, T(1e-5) * d, T(1) * d, false},
-        {&P::gyro_bias_walk_rads_per_rts, T(0), T(1) * d, false},
-        {&P::gyro_bias_sigma_init_rads, T(1e-4) * d, T(100) * d, false},
-        {&P::gyro_bias_sigma_max_rads, T(1e-4) * d, T(100) * d, false},
-        {&P::gyro_scale_noise_per_rthz, T(0), T(0.1), false},
-        {&P::gyro_delay_periods, T(0), T(5), false},
-        {&P::gyro_full_scale_rads, T(10) * d, T(1e4), true},
-        {&P::gyro_saturation_excess_rads, T(0), T(1e4) * d, false},
-        {&P::gyro_spike_rads, T(0.1), T(1e4), true},
-        {&P::acc_noise_density_g_per_rthz, T(1e-7), T(0.01), false},
-        {&P::acc_full_scale_g, T(1), T(255), true},
-        {&P::acc_offset_sigma_g, T(0), T(0.1), false},
-        {&P::saturation_fraction, T(0.5), T(1), false},
-        {&P::ext_acc_floor_g, T(1e-4), T(1), false},
-        {&P::ext_acc_time_constant_s, T(0.01), T(100), false},
-        {&P::ext_acc_correlation_time_s, T(1e-3), T(10), false},
-        {&P::ext_acc_flag_g, T(0), T(10), false},
-        {&P::gate_sigma, T(1), T(1000), false},
-        {&P::reject_timeout_s, T(0.01), T(3600), false},
-        {&P::velocity_sigma_mps, T(1e-3), T(100), false},
-        {&P::velocity_correlation_time_s, T(1e-3), T(100), false},
-        {&P::velocity_time_constant_s, T(0.01), T(1000), false},
-        {&P::motion_frequency_hz, T(0.01), T(100), false},
-        {&P::rest_velocity_sigma_mps, T(1e-4), T(1), false},
-        {&P::velocity_max_mps, T(0.01), T(1000), false},
-        {&P::rest_min_duration_s, T(0.05), T(60), false},
-        {&P::rest_filter_time_constant_s, T(0.01), T(10), false},
-        {&P::rest_gyro_deviation_rads, T(0), T(100) * d, false},
-        {&P::rest_acc_deviation_g, T(0), T(1), false},
-        {&P::rest_acc_drift_g, T(0), T(1), false},
-        {&P::rest_rate_rads, T(0), T(100) * d, false},
-        {&P::rest_tilt_rad, T(0), T(90) * d, false},
-        {&P::tilt_reset_still_s, T(0.1), T(1e6), false},
-        {&P::tilt_reset_rate_rads, T(0), T(10) * d, false},
-        {&P::temp_time_constant_s, T(0.01), T(1000), false},
-        {&P::tempco_sigma_rads_per_degc, T(0), T(1) * d, false},
-        {&P::tempco_memory_s, T(1), T(1e7), false},
-        {&P::tempco_min_spread_degc, T(0), T(100), false},
-        {&P::tempco_sample_interval_s, T(0.01), T(3600), false},
-        {&P::sample_rate_hz, T(0.1), T(1e5), true},
-        {&P::max_gap_s, T(1e-4), T(3600), false},
-        {&P::filter_period_s, T(1e-4), T(0.05), false},
-        {&P::init_tilt_sigma_rad, T(0.1) * d, T(180) * d, false},
+    const auto f = [](std::size_t offset, bool zero_is_off) constexpr { return range_field(offset, sizeof(T), zero_is_off); };
+    static constexpr FusionRangeCode r[kFusionParamRanges] = {
+        {f(offsetof(P, gyro_noise_density_rads_per_rthz), false), rc(1, -5, true), rc(1, 0, true)},
+        {f(offsetof(P, gyro_bias_walk_rads_per_rts), false), 0, rc(1, 0, true)},
+        {f(offsetof(P, gyro_bias_sigma_init_rads), false), rc(1, -4, true), rc(1, 2, true)},
+        {f(offsetof(P, gyro_bias_sigma_max_rads), false), rc(1, -4, true), rc(1, 2, true)},
+        {f(offsetof(P, gyro_scale_noise_per_rthz), false), 0, rc(1, -1)},
+        {f(offsetof(P, gyro_delay_periods), false), 0, rc(5, 0)},
+        {f(offsetof(P, gyro_full_scale_rads), true), rc(1, 1, true), rc(1, 4)},
+        {f(offsetof(P, gyro_saturation_excess_rads), false), 0, rc(1, 4, true)},
+        {f(offsetof(P, gyro_spike_rads), true), rc(1, -1), rc(1, 4)},
+        {f(offsetof(P, acc_noise_density_g_per_rthz), false), rc(1, -7), rc(1, -2)},
+        {f(offsetof(P, acc_full_scale_g), true), rc(1, 0), rc(2, 2)},
+        {f(offsetof(P, acc_offset_sigma_g), false), 0, rc(1, -1)},
+        {f(offsetof(P, saturation_fraction), false), rc(5, -1), rc(1, 0)},
+        {f(offsetof(P, ext_acc_floor_g), false), rc(1, -4), rc(1, 0)},
+        {f(offsetof(P, ext_acc_time_constant_s), false), rc(1, -2), rc(1, 2)},
+        {f(offsetof(P, ext_acc_correlation_time_s), false), rc(1, -3), rc(1, 1)},
+        {f(offsetof(P, ext_acc_flag_g), false), 0, rc(1, 1)},
+        {f(offsetof(P, gate_sigma), false), rc(1, 0), rc(1, 3)},
+        {f(offsetof(P, reject_timeout_s), false), rc(1, -2), rc(1, 4)},
+        {f(offsetof(P, velocity_sigma_mps), false), rc(1, -3), rc(1, 2)},
+        {f(offsetof(P, velocity_correlation_time_s), false), rc(1, -3), rc(1, 2)},
+        {f(offsetof(P, velocity_time_constant_s), false), rc(1, -2), rc(1, 3)},
+        {f(offsetof(P, motion_frequency_hz), false), rc(1, -2), rc(1, 2)},
+        {f(offsetof(P, rest_velocity_sigma_mps), false), rc(1, -4), rc(1, 0)},
+        {f(offsetof(P, velocity_max_mps), false), rc(1, -2), rc(1, 3)},
+        {f(offsetof(P, rest_min_duration_s), false), rc(5, -2), rc(5, 1)},
+        {f(offsetof(P, rest_filter_time_constant_s), false), rc(1, -2), rc(1, 1)},
+        {f(offsetof(P, rest_gyro_deviation_rads), false), 0, rc(1, 2, true)},
+        {f(offsetof(P, rest_acc_deviation_g), false), 0, rc(1, 0)},
+        {f(offsetof(P, rest_acc_drift_g), false), 0, rc(1, 0)},
+        {f(offsetof(P, rest_rate_rads), false), 0, rc(1, 2, true)},
+        {f(offsetof(P, rest_tilt_rad), false), 0, rc(5, 1, true)},
+        {f(offsetof(P, tilt_reset_still_s), false), rc(1, -1), rc(1, 6)},
+        {f(offsetof(P, tilt_reset_rate_rads), false), 0, rc(1, 1, true)},
+        {f(offsetof(P, temp_time_constant_s), false), rc(1, -2), rc(1, 3)},
+        {f(offsetof(P, tempco_sigma_rads_per_degc), false), 0, rc(1, 0, true)},
+        {f(offsetof(P, tempco_memory_s), false), rc(1, 0), rc(1, 7)},
+        {f(offsetof(P, tempco_min_spread_degc), false), 0, rc(1, 2)},
+        {f(offsetof(P, tempco_sample_interval_s), false), rc(1, -2), rc(1, 4)},
+        {f(offsetof(P, sample_rate_hz), true), rc(1, -1), rc(1, 5)},
+        {f(offsetof(P, max_gap_s), false), rc(1, -4), rc(1, 4)},
+        {f(offsetof(P, filter_period_s), false), rc(1, -4), rc(5, -2)},
+        {f(offsetof(P, init_tilt_sigma_rad), false), rc(1, -1, true), rc(1, 2, true)},
     };
     return r;
+}
+}  // namespace detail
+
+// Range i of kFusionParamRanges.
+template <typename T>
+FusionParamRange<T> fusion_param_range(int i) noexcept {
+    const detail::FusionRangeCode& c = detail::fusion_range_codes<T>()[i];
+    return {(c.field & 0x3fu) * sizeof(T), detail::range_end<T>(c.lo), detail::range_end<T>(c.hi), (c.field & 0x80u) != 0};
+}
+
+// The field a range is about (DynamicInclinometerParams is a standard-layout struct of T and one
+// bool, so the offset addresses it).
+template <typename T>
+T& fusion_param_value(DynamicInclinometerParams<T>& p, const FusionParamRange<T>& r) noexcept {
+    return *reinterpret_cast<T*>(reinterpret_cast<unsigned char*>(&p) + r.offset);
+}
+template <typename T>
+T fusion_param_value(const DynamicInclinometerParams<T>& p, const FusionParamRange<T>& r) noexcept {
+    return *reinterpret_cast<const T*>(reinterpret_cast<const unsigned char*>(&p) + r.offset);
 }
 
 // One input sample. Sensor frame; the accelerometer reads +1 g on the axis pointing up.
@@ -406,11 +452,9 @@ struct DynamicInclinometerState {
     // a tilt re-initialised after a gap that no rest has confirmed yet.
     Vec3<T> acc_in_g{};
     Vec3<T> gyr_in_rads{};
-    Vec3<T> gyr_accepted_rads{};
     Vec3<T> spike_rads{};
     bool spike_pending = false;
-    bool acc_repeated = false;
-    T stuck_moved_g = T(0);  // how far the gyro has turned a repeating accelerometer reading
+    bool missed_before = false;  // the last sample had samples missing before it
     bool tilt_unconfirmed = false;
     T unconfirmed_var_rad2 = T(0);  // what err_deg adds until then: the re-initialisation's own tilt variance
 };
@@ -467,49 +511,20 @@ public:
     }
 
     static FusionConfigError validate(const Params& p) noexcept {
-        const T positive[] = {p.gyro_noise_density_rads_per_rthz, p.gyro_bias_sigma_init_rads,
-                              p.acc_noise_density_g_per_rthz,     p.ext_acc_floor_g,
-                              p.ext_acc_time_constant_s,          p.ext_acc_correlation_time_s,
-                              p.gate_sigma,                       p.reject_timeout_s,
-                              p.velocity_sigma_mps,               p.velocity_correlation_time_s,
-                              p.velocity_time_constant_s,         p.motion_frequency_hz,
-                              p.rest_velocity_sigma_mps,          p.velocity_max_mps,
-                              p.rest_min_duration_s,              p.tilt_reset_still_s,
-                              p.rest_filter_time_constant_s,      p.temp_time_constant_s,
-                              p.tempco_memory_s,                  p.tempco_sample_interval_s,
-                              p.max_gap_s,                        p.filter_period_s,
-                              p.init_tilt_sigma_rad};
-        const T non_negative[] = {p.gyro_bias_walk_rads_per_rts, p.gyro_bias_sigma_max_rads,
-                                  p.gyro_scale_noise_per_rthz,   p.gyro_delay_periods,
-                                  p.gyro_full_scale_rads,        p.gyro_saturation_excess_rads,
-                                  p.acc_full_scale_g,            p.acc_offset_sigma_g,
-                                  p.ext_acc_flag_g,
-                                  p.rest_gyro_deviation_rads,    p.rest_acc_deviation_g,
-                                  p.rest_rate_rads,              p.rest_tilt_rad,
-                                  p.rest_acc_drift_g,            p.tilt_reset_rate_rads,
-                                  p.tempco_sigma_rads_per_degc,
-                                  p.tempco_min_spread_degc};
-        for (T v : non_negative)
-            if (!(v >= T(0)) || !std::isfinite(v)) return FusionConfigError::kNegative;
-        for (T v : positive) {
-            if (!(v >= T(0)) || !std::isfinite(v)) return FusionConfigError::kNegative;
-            if (!(v > T(0))) return FusionConfigError::kZero;
-        }
         if (!(p.sample_rate_hz >= T(0)) || !std::isfinite(p.sample_rate_hz)) return FusionConfigError::kSampleRate;
-        if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) return FusionConfigError::kBiasSigma;
         if (!(p.saturation_fraction > T(0) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
-        return in_ranges(p) ? FusionConfigError::kNone : FusionConfigError::kRange;
-    }
-
-    // Every parameter within fusion_param_ranges() (false for NaN).
-    static bool in_ranges(const Params& p) noexcept {
-        const FusionParamRange<T>* r = fusion_param_ranges<T>();
+        // The ranges (fusion_param_range()) hold every other check of a single value: what lies
+        // outside is negative or not a number, zero where zero does not work, or too large.
         for (int i = 0; i < kFusionParamRanges; ++i) {
-            const T v = p.*(r[i].field);
-            if (r[i].zero_is_off && v == T(0)) continue;
-            if (!(v >= r[i].lo && v <= r[i].hi)) return false;
+            const FusionParamRange<T> r = fusion_param_range<T>(i);
+            const T v = fusion_param_value(p, r);
+            if (r.zero_is_off && v == T(0)) continue;
+            if (v >= r.lo && v <= r.hi) continue;
+            if (!(v >= T(0)) || !std::isfinite(v)) return FusionConfigError::kNegative;
+            return v == T(0) ? FusionConfigError::kZero : FusionConfigError::kRange;
         }
-        return true;
+        if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) return FusionConfigError::kBiasSigma;
+        return FusionConfigError::kNone;
     }
 
     // Forgets everything learned (tilt, bias, rest, temperature slope); keeps the parameters,
@@ -591,7 +606,6 @@ public:
             }
         }
         s_.behind_count = 0;
-        s_.gyr_accepted_rads = in.gyr_rads;
         const T new_time = stamped ? in.time_s : s_.time_s + dt;  // NaN stays NaN without stamps
 
         if (!s_.initialised || dt > params_.max_gap_s) {
@@ -612,12 +626,16 @@ public:
         }
         s_.time_s = new_time;
         const T nominal_dt = s_.sample_dt_s;
-        const bool missed = nominal_dt > T(0) && dt > T(1.5) * nominal_dt;  // samples missing before this one
-        if (std::fabs(dt - s_.sample_dt_s) > s_.sample_dt_s * T(1.0 / 256.0)) update_sample_coefficients(dt);
+        // Samples missing before this one; twice in a row is a new rate instead.
+        const bool missed = nominal_dt > T(0) && dt > T(1.5) * nominal_dt && !s_.missed_before;
+        s_.missed_before = missed;
+        // Missing samples keep the coefficients of the rate (the output's gyro lead among them):
+        // what the gap adds to the tilt variance is missed_rotation_variance()'s.
+        if (!missed && std::fabs(dt - s_.sample_dt_s) > s_.sample_dt_s * T(1.0 / 256.0)) update_sample_coefficients(dt);
         std::uint16_t flags = missed ? kFusionGap : std::uint16_t{0};
 
         // Saturation, on the raw readings (clipping happens in the sensor).
-        const bool acc_sat = saturated(in.acc_g, params_.acc_full_scale_g) || acc_stuck(in.acc_g, dt);
+        const bool acc_sat = saturated(in.acc_g, params_.acc_full_scale_g);
         const bool gyr_sat = saturated(in.gyr_rads, params_.gyro_full_scale_rads);
         if (acc_sat) flags |= kFusionAccSaturated;
         if (gyr_sat) flags |= kFusionGyroSaturated;
@@ -685,13 +703,6 @@ public:
 
         // ---- rest ----
         const bool rest = detect_rest(in.gyr_rads, a, tilt_off2, acc_sat || gyr_sat, dt);
-        if (rest && s_.tilt_unconfirmed) {
-            const std::uint16_t confirmed = confirm_tilt(in);
-            if (confirmed != 0) {
-                if (step != nullptr) step->recorded = true;
-                return confirmed;
-            }
-        }
         if (rest) {
             flags |= kFusionRest;
             iv.gyr_rest = iv.gyr_rest + in.gyr_rads;
@@ -701,9 +712,12 @@ public:
         }
 
         // ---- filter step: covariance and measurement updates, once per period ----
-        if (iv.time_s >= params_.filter_period_s - T(0.5) * dt) filter_step(rest, step);
-        // The output's gyro lead and the next sample's coefficients are for the rate, not the gap.
-        if (missed) update_sample_coefficients(nominal_dt);
+        if (iv.time_s >= params_.filter_period_s - T(0.5) * dt) {
+            filter_step(rest, step);
+            // A filter step at rest took the accelerometer's tilt, as far off as it was (the
+            // update raises the tilt variance until the innovation fits): it confirms the tilt.
+            if (rest) s_.tilt_unconfirmed = false;
+        }
         flags |= s_.step_flags;
         s_.flags = flags;
         return flags;
@@ -794,8 +808,6 @@ private:
         const bool repeated = !first && in.acc_g.x == s_.acc_in_g.x && in.acc_g.y == s_.acc_in_g.y &&
                               in.acc_g.z == s_.acc_in_g.z && in.gyr_rads.x == s_.gyr_in_rads.x &&
                               in.gyr_rads.y == s_.gyr_in_rads.y && in.gyr_rads.z == s_.gyr_in_rads.z;
-        s_.acc_repeated = !first && in.acc_g.x == s_.acc_in_g.x && in.acc_g.y == s_.acc_in_g.y &&
-                          in.acc_g.z == s_.acc_in_g.z;
         s_.acc_in_g = in.acc_g;
         s_.gyr_in_rads = in.gyr_rads;
         if (first) return false;
@@ -803,7 +815,7 @@ private:
         // turns (a stalled bus or logger repeating its last sample; a noisy reading never
         // repeats on six axes). A still, noise-free reading repeats by nature and does no harm.
         const T dev = params_.rest_gyro_deviation_rads;
-        if (repeated && norm_squared(in.gyr_rads - s_.bias_rads) > dev * dev) return true;
+        if (repeated && norm_squared(s_.rate_rads) > dev * dev) return true;  // the rate repeated, bias-corrected
         return gyro_spike(in.gyr_rads);
     }
 
@@ -816,41 +828,27 @@ private:
         const T lim2 = lim * lim;
         const bool pending = s_.spike_pending;
         s_.spike_pending = false;
-        if (norm_squared(w - s_.gyr_accepted_rads) <= lim2) return false;
+        // The raw rate of the last accepted sample: its bias-corrected rate plus the bias.
+        if (norm_squared(w - (s_.rate_rads + s_.bias_rads)) <= lim2) return false;
         if (pending && norm_squared(w - s_.spike_rads) <= lim2) return false;
         s_.spike_pending = true;
         s_.spike_rads = w;
         return true;
     }
 
-    // A stuck accelerometer: the reading bit for bit the previous one while the gyro, since the
-    // reading first repeated, has turned it by enough to move it 2 mg (more than the step of any accelerometer's least significant
-    // bit). Not used for tilt, as a saturated one.
-    bool acc_stuck(const Vec3<T>& acc, T dt) noexcept {
-        if (!s_.acc_repeated) {
-            s_.stuck_moved_g = T(0);
-            return false;
-        }
-        s_.stuck_moved_g += dt * std::sqrt(norm_squared(cross(s_.rate_rads, acc)));
-        return s_.stuck_moved_g > T(0.002);
-    }
-
     // Samples missing within a step (a short gap below max_gap_s, refused samples): the
     // integration holds this sample's rate over the whole step, but the rates of the missing
-    // ones are unknown. Their angle error: half the change of the rate over the gap (a linear
-    // interpolation), plus the rotation itself times the part of a motion cycle the gap spans
+    // ones are unknown. Their angle error: the rotation itself times the part of a motion cycle the gap spans
     // (pi motion_frequency_hz times its length, at most 1: within a short gap a rate of the
     // motion's frequency changes little, over half a cycle it may reverse). Per horizontal
     // axis half of it.
     T missed_rotation_variance(T dt, T nominal_dt, const Vec3<T>& w) const noexcept {
         const T missed = dt - nominal_dt;
-        const T w_now = norm_squared(w);
-        const T w_before = norm_squared(s_.rate_rads);
-        const T w_max = std::sqrt(w_now > w_before ? w_now : w_before);
-        const T cycle = kPi<T> * params_.motion_frequency_hz * missed;
-        const T angle = T(0.5) * std::sqrt(norm_squared(w - s_.rate_rads)) * missed +
-                        w_max * missed * (cycle < T(1) ? cycle : T(1));
-        return T(0.5) * angle * angle;
+        // The larger rate squared is at most the sum of both squared.
+        const T w2 = norm_squared(w) + norm_squared(s_.rate_rads);
+        T cycle = kPi<T> * params_.motion_frequency_hz * missed;
+        if (cycle > T(1)) cycle = T(1);
+        return T(0.5) * w2 * missed * missed * cycle * cycle;
     }
 
     // Missing samples that may hide more tilt than a re-initialisation starts with leave the
@@ -863,22 +861,18 @@ private:
         s_.tilt_unconfirmed = true;
     }
 
-    // Beyond 60 deg between the measured up vector and the estimate, the horizontal part of the
-    // unit vector (the sine of the angle) hardly grows with the angle, and beyond 90 deg it
-    // shrinks: an estimate upside down would look right. There the measurement is the rotation
-    // vector instead, the horizontal direction scaled to the angle itself.
+    // Beyond 90 deg between the measured up vector and the estimate the horizontal part of the
+    // unit vector (the sine of the angle) shrinks again: an estimate upside down would look
+    // right. There the measurement keeps the horizontal direction and grows linearly in the
+    // cosine from 1 at 90 deg to pi at 180 deg (within 0.3 rad of the angle; no libm on an MCU).
     static void far_tilt_measurement(const Vec3<T>& fm, T& z0, T& z1) noexcept {
+        if (fm.z > T(0)) return;
         const T h2 = fm.x * fm.x + fm.y * fm.y;
-        if (fm.z > T(0) && T(4) * fm.z * fm.z >= h2 + fm.z * fm.z) return;  // within 60 deg
         const T h = std::sqrt(h2);
-        const T angle = std::atan2(h, fm.z);
-        if (h > T(0)) {
-            z0 = angle * fm.x / h;
-            z1 = angle * fm.y / h;
-        } else {
-            z0 = angle;  // exactly upside down: any horizontal axis
-            z1 = T(0);
-        }
+        const T magnitude = T(1) - (kPi<T> - T(1)) * fm.z / std::sqrt(h2 + fm.z * fm.z);
+        const T k = magnitude / (h > T(0) ? h : T(1));  // exactly upside down: no direction yet
+        z0 = k * fm.x;
+        z1 = k * fm.y;
     }
 
     // A tilt taken from one sample after a gap is off by the external acceleration of that
@@ -888,33 +882,15 @@ private:
     // of the filter's: in a motion that shakes the accelerometer so, its updates cannot find the
     // tilt either.
     void widen_reinitialised_tilt(const Vec3<T>& a, T ext_var_before) noexcept {
-        const T m = std::fabs(std::sqrt(norm_squared(a)) - T(1));
-        const T e = m + T(3) * std::sqrt(ext_var_before > T(0) ? ext_var_before : T(0));
-        const T angle = e >= T(1) ? kPi<T> / T(2) : std::asin(e);
-        const T v = T(0.5) * angle * angle;
+        // e = m + 3 sigma_ext, squared at most 2 m^2 + 18 sigma_ext^2, with m ~ (|a|^2 - 1) / 2;
+        // the angle at most e pi / 2 (asin(e) <= e pi / 2), a quarter turn at e = 1.
+        const T m2 = norm_squared(a) - T(1);
+        T e2 = T(0.5) * m2 * m2 + T(18) * ext_var_before;
+        if (!(e2 < T(1))) e2 = T(1);
+        const T v = T(0.5) * (kPi<T> * kPi<T> / T(4)) * e2;
         s_.P[idx(0, 0)] += v;
         s_.P[idx(1, 1)] += v;
         s_.unconfirmed_var_rad2 = T(2) * v + params_.init_tilt_sigma_rad * params_.init_tilt_sigma_rad;
-    }
-
-    // The first rest after a re-initialisation: the accelerometer, averaged over the quiet
-    // samples, is right. A tilt that disagrees with it by more than the gate re-initialises on
-    // that mean (returns the flags of this sample); one that agrees is confirmed (returns 0).
-    std::uint16_t confirm_tilt(const FusionSample<T>& in) noexcept {
-        s_.tilt_unconfirmed = false;
-        const Vec3<T> mean = s_.rest_acc_lp;
-        const T n2 = norm_squared(mean);
-        if (!(n2 >= ScalarTraits<T>::kTinyNormSquared)) return 0;
-        const Vec3<T> u = up_in_sensor(s_.q);
-        const T c = dot(u, mean);
-        const T off2 = norm_squared(cross(u, mean)) / n2;  // sin^2 of the angle
-        const T g = params_.gate_sigma;
-        const T floor = params_.ext_acc_floor_g;
-        const T allowed2 = g * g * (s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * floor * floor);
-        if (c > T(0) && off2 <= allowed2) return 0;
-        if (!initialise(mean, in)) return 0;
-        s_.flags = static_cast<std::uint16_t>(kFusionReinitialised | kFusionRest);
-        return s_.flags;
     }
 
     // 1 - exp(-w) for any w >= 0 without libm: halve w into [0, 3], then square back.

@@ -77,11 +77,14 @@ std::vector<FusionParamInfo> make_table() {
 
 // " LO to HI UNIT[, or 0: off]" in the units of the files, from the core's table.
 std::string range_text(const FusionParamInfo& info) {
-    const FusionParamRange<double>* r = fusion_param_ranges<double>();
+    const FusionParams p{};
+    const auto offset = static_cast<std::size_t>(reinterpret_cast<const unsigned char*>(&(p.*info.field)) -
+                                                 reinterpret_cast<const unsigned char*>(&p));
     for (int k = 0; k < kFusionParamRanges; ++k) {
-        if (r[k].field != info.field) continue;
-        return fmt::format(" {:.6g} to {:.6g} {}{}", r[k].lo / info.to_core, r[k].hi / info.to_core, info.unit,
-                           r[k].zero_is_off ? ", or 0: off" : "");
+        const FusionParamRange<double> r = fusion_param_range<double>(k);
+        if (r.offset != offset) continue;
+        return fmt::format(" {:.6g} to {:.6g} {}{}", r.lo / info.to_core, r.hi / info.to_core, info.unit,
+                           r.zero_is_off ? ", or 0: off" : "");
     }
     return "";
 }
