@@ -114,11 +114,11 @@ TEST(BadInputFuse, ParameterFileWithAnUnknownKeyOrAValueOutOfRange) {
     const std::string broken = sc.add("broken.json", "{\"gate_sigma\": \n");
     run_cases(sc, {
                       {"{in} --params " + unknown, "clino: unknown fusion parameter 'gyro_noise'; known: gyro_noise_density_dps_per_rthz, .*\n"},
-                      {"{in} --params " + saturation, "clino: fusion parameter saturation_fraction = 1.5: saturation fraction must lie in \\(0, 1\\]\n"},
-                      {"{in} --params " + gate, "clino: fusion parameter gate_sigma = 0: noise densities, sigmas, time constants, the gate and the gap must be positive\n"},
-                      {"{in} --params " + negative, "clino: fusion parameter max_gap_s = -0.25: fusion parameters must be finite non-negative numbers\n"},
+                      {"{in} --params " + saturation, "clino: fusion parameter saturation_fraction = 1.5: saturation fraction must lie in \\[0.5, 1\\]\n"},
+                      {"{in} --params " + gate, "clino: fusion parameter gate_sigma = 0: noise densities, sigmas, time constants, the gate and the gap must be positive \\(range 1 to 1000 sigma\\)\n"},
+                      {"{in} --params " + negative, "clino: fusion parameter max_gap_s = -0.25: fusion parameters must be finite non-negative numbers \\(range 0.0001 to 10000 s\\)\n"},
                       {"{in} --params " + bias, "clino: fusion parameters: gyro_bias_sigma_max must be at least gyro_bias_sigma_init\n"},
-                      {"{in} --set saturation_fraction=0", "clino: fusion parameter saturation_fraction = 0: saturation fraction must lie in \\(0, 1\\]\n"},
+                      {"{in} --set saturation_fraction=0", "clino: fusion parameter saturation_fraction = 0: saturation fraction must lie in \\[0.5, 1\\]\n"},
                       {"{in} --params " + text, "clino: .*text.json: parameter 'gate_sigma' is not a number\n"},
                       {"{in} --params " + array, "clino: .*array.json: expected a JSON object .*\n"},
                       {"{in} --params " + broken, "clino: .*broken.json: not JSON .*\n"},

@@ -136,7 +136,6 @@ void expect_truth(const std::string& out, double delay, Tolerance tol) {
         EXPECT_EQ(r[kFlags], "257");
     }
     double q_first[4] = {0, 0, 0, 0};
-    double last_valid_t = 0;
     double previous_roll = 0;
     for (int k = 1; k < kRows; ++k) {
         SCOPED_TRACE("row " + std::to_string(k) + " (t = " + std::to_string(time_of(k)) + " s)");
@@ -150,10 +149,10 @@ void expect_truth(const std::string& out, double delay, Tolerance tol) {
             EXPECT_EQ(flags, 1);  // skipped: the estimate of the row before, unchanged
             roll_out = previous_roll;
         } else {
-            // The first estimate has no rate yet, hence no lead.
-            const double lead = k == 1 ? 0.0 : (delay - 0.5) * (t - last_valid_t) * rate_of(t);
+            // The first estimate has no rate yet, hence no lead. The lead is in sample periods
+            // of the sensor: after the skipped row, one period, not the step over it.
+            const double lead = k == 1 ? 0.0 : (delay - 0.5) * (t - time_of(k - 1)) * rate_of(t);
             roll_out = roll_of(t) + lead;
-            last_valid_t = t;
         }
         previous_roll = roll_out;
         const V3 up = up_of(roll_out);
@@ -195,14 +194,15 @@ void expect_truth(const std::string& out, double delay, Tolerance tol) {
             EXPECT_NEAR(rel[2], 0.0, 4 * tol.unit);
             EXPECT_NEAR(rel[3], 0.0, 4 * tol.unit);
         }
-        // Flags: 64 on the first estimate; rest (8) once the device has been still for
+        // Flags: 64 on the first estimate; 128 on the row after the skipped one (a sample
+        // missing before it); rest (8) once the device has been still for
         // rest_min_duration_s = 1.5 s, never while turning; nothing else.
         if (k == kSkippedRow) continue;
         if (k == 1) {
             EXPECT_EQ(flags, 64);
             continue;
         }
-        EXPECT_EQ(flags & ~8, 0);
+        EXPECT_EQ(flags & ~8, k == kSkippedRow + 1 ? 128 : 0);
         const bool turning = rate_of(t) > 0;
         const double still_since = t <= kTurnEnd ? time_of(1) : kTurnEnd;
         if (turning || t - still_since < 1.4) {

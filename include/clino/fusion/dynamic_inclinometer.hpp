@@ -60,7 +60,7 @@ enum class FusionConfigError : std::uint8_t {
     kZero,        // a parameter that must be positive is zero
     kSampleRate,  // sample_rate_hz is negative, NaN or infinite
     kBiasSigma,   // gyro_bias_sigma_max_rads < gyro_bias_sigma_init_rads
-    kSaturation,  // saturation_fraction outside (0, 1]
+    kSaturation,  // saturation_fraction outside [0.5, 1]
     kRange,       // a parameter outside its stated range (fusion_param_range())
 };
 
@@ -71,7 +71,7 @@ inline const char* describe(FusionConfigError e) noexcept {
         case FusionConfigError::kZero: return "noise densities, sigmas, time constants, the gate and the gap must be positive";
         case FusionConfigError::kSampleRate: return "sample rate must be 0 (from time stamps) or a positive number of Hz";
         case FusionConfigError::kBiasSigma: return "gyro_bias_sigma_max must be at least gyro_bias_sigma_init";
-        case FusionConfigError::kSaturation: return "saturation fraction must lie in (0, 1]";
+        case FusionConfigError::kSaturation: return "saturation fraction must lie in [0.5, 1]";
         case FusionConfigError::kRange: return "outside the stated range";
     }
     return "unknown error";
@@ -144,7 +144,7 @@ struct DynamicInclinometerParams {
     // filter. A calibration with offset_sigma_g (clino calibrate) replaces it. Default 0.005 g
     // (a factory- or user-calibrated part; untrimmed MEMS offsets are 0.02-0.05 g). Range [0, 0.1].
     T acc_offset_sigma_g = T(0.005);
-    // Fraction of a full scale that counts as saturated. Default 0.98, range (0, 1].
+    // Fraction of a full scale that counts as saturated. Default 0.98, range [0.5, 1].
     T saturation_fraction = T(0.98);
 
     // ---- external acceleration ----
@@ -512,7 +512,7 @@ public:
 
     static FusionConfigError validate(const Params& p) noexcept {
         if (!(p.sample_rate_hz >= T(0)) || !std::isfinite(p.sample_rate_hz)) return FusionConfigError::kSampleRate;
-        if (!(p.saturation_fraction > T(0) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
+        if (!(p.saturation_fraction >= T(0.5) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
         // The ranges (fusion_param_range()) hold every other check of a single value: what lies
         // outside is negative or not a number, zero where zero does not work, or too large.
         for (int i = 0; i < kFusionParamRanges; ++i) {

@@ -83,7 +83,8 @@ std::string range_text(const FusionParamInfo& info) {
     for (int k = 0; k < kFusionParamRanges; ++k) {
         const FusionParamRange<double> r = fusion_param_range<double>(k);
         if (r.offset != offset) continue;
-        return fmt::format(" {:.6g} to {:.6g} {}{}", r.lo / info.to_core, r.hi / info.to_core, info.unit,
+        const std::string unit = std::string(info.unit) == "1" ? "" : " " + std::string(info.unit);
+        return fmt::format(" {:.6g} to {:.6g}{}{}", r.lo / info.to_core, r.hi / info.to_core, unit,
                            r.zero_is_off ? ", or 0: off" : "");
     }
     return "";
@@ -179,8 +180,10 @@ void check_fusion_params(const FusionParams& p) {
         const FusionConfigError ei = DynamicInclinometer<double>::validate(one);
         if (ei != FusionConfigError::kNone && ei != FusionConfigError::kBiasSigma)  // that one is a pair
             throw UsageError(fmt::format("fusion parameter {} = {:.9g}: {}{}", i.name, get_fusion_param(p, i),
-                                         describe(ei), ei == FusionConfigError::kRange ? range_text(i)
-                                                                                      : " (range" + range_text(i) + ")"));
+                                         describe(ei),
+                                         ei == FusionConfigError::kRange        ? range_text(i)
+                                         : ei == FusionConfigError::kSaturation ? std::string()
+                                                                                : " (range" + range_text(i) + ")"));
     }
     throw UsageError(std::string("fusion parameters: ") + describe(e));  // a combination, e.g. max < init
 }
