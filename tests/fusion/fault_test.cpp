@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -53,8 +54,9 @@ std::vector<Fed> feed_of(const std::vector<SimulatedSample>& rec) {
 Vec3<double> up_of(const Filter& f) { return f.up(); }
 
 FaultRun run(const std::vector<SimulatedSample>& rec, const std::vector<Vec3<double>>& clean_up,
-             const std::vector<Fed>& fed) {
+             const std::vector<Fed>& fed, const DynamicInclinometerParams<double>& params) {
     Filter f;
+    f.configure(params);
     FaultRun r;
     for (const Fed& s : fed) {
         const std::uint16_t flags = f.update(s.in);
@@ -151,12 +153,13 @@ struct Check {
     double ratio;       // bound on (error - 0.5 deg) / err_deg
 };
 
-void check(const Fault& fault, Check bound) {
+void check(const Fault& fault, Check bound, const DynamicInclinometerParams<double>& params = {}) {
     const auto& rec = record();
     const std::vector<Fed> clean = feed_of(rec);
     std::vector<Vec3<double>> clean_up;
     {
         Filter f;
+        f.configure(params);
         for (const Fed& s : clean) {
             f.update(s.in);
             clean_up.push_back(up_of(f));
@@ -164,7 +167,7 @@ void check(const Fault& fault, Check bound) {
     }
     std::vector<Fed> fed = clean;
     fault.inject(fed);
-    const FaultRun r = run(rec, clean_up, fed);
+    const FaultRun r = run(rec, clean_up, fed, params);
     for (std::size_t i = 0; i < r.t_s.size(); ++i) {
         ASSERT_TRUE(std::isfinite(r.off_deg[i]) && std::isfinite(r.sigma_deg[i])) << fault.name << " at " << r.t_s[i];
     }
@@ -270,6 +273,23 @@ TEST(FusionFault, GyroSpikes) {
                           kFusionInvalid};
             check(f, {2.0, 1.0});
         }
+    }
+}
+
+// A gyro axis railed at its full scale (2000 deg/s) for 1 s, with the full scale known to the
+// filter: flag 4, the excess-rate variance (and the reading's own) lets the accelerometer take over.
+TEST(FusionFault, RailedGyroWithItsFullScaleSet) {
+    DynamicInclinometerParams<double> p;
+    p.gyro_full_scale_rads = rad(2000.0);
+    for (double t0 : {kMotion_s, kRest_s}) {
+        const Fault f{std::string("gyro x railed 1 s ") + (t0 < kMotionEnd_s ? "in motion" : "at rest"), t0, t0 + 1.0,
+                      [t0](std::vector<Fed>& fed) {
+                          for_rows(fed, t0, t0 + 1.0, [](Sample& s) { s.gyr_rads.x = rad(2000.0); });
+                      },
+                      kFusionGyroSaturated | kFusionInvalid};
+        // err_deg is not asked to cover the error here: right after each filter step the tilt is
+        // still off by the spin of the period (about 15 deg) with err_deg near 3 deg (docs/testing.md).
+        check(f, {2.0, std::numeric_limits<double>::infinity()}, p);
     }
 }
 

@@ -151,7 +151,8 @@ TEST(FusionOutputs, AreConsistentWithEachOther) {
     const Vec3<double> a = f.state().acc_g;
     EXPECT_NEAR(o.linear_acc_g.y, a.y - o.up.y, 1e-15);
     const double so = f.params().acc_offset_sigma_g;
-    EXPECT_NEAR(o.tilt_sigma_rad, std::sqrt(f.state().P[0] + f.state().P[fusion_index(1, 1)] + 2 * so * so), 1e-15);
+    EXPECT_NEAR(o.tilt_sigma_rad,
+                std::sqrt(f.state().P[0] + f.state().P[fusion_index(1, 1)] + 2 * (so * so + f.state().interval.q_tilt)), 1e-15);
 }
 
 TEST(FusionOutputs, NoEstimateBeforeTheFirstSample) {

@@ -469,7 +469,7 @@ struct DynamicInclinometerOutput {
     Vec3<T> gravity_g;        // what gravity alone makes the accelerometer read (= up, 1 g)
     Vec3<T> linear_acc_g;     // calibrated reading minus gravity, sensor frame, g
     Vec3<T> gyro_bias_rads;   // bias estimate, sensor frame
-    T tilt_sigma_rad;         // predicted RMS tilt error: sqrt(P_ex + P_ey + 2 offset sigma^2)
+    T tilt_sigma_rad;         // predicted RMS tilt error: sqrt(P_ex + P_ey + 2 (offset sigma^2 + tilt noise since the last step)), more while unconfirmed
     std::uint16_t flags;
 };
 
@@ -659,11 +659,12 @@ public:
         T q_tilt = s_.q_gyro + s_.q_scale * norm_squared(w) + missed_tilt_var;
         if (gyr_sat) {
             // The rate beyond the full scale is unknown and persists: its angle grows
-            // linearly, so the variance follows (excess * t_sat)^2.
+            // linearly, so the variance follows (excess * t_sat)^2. A railed reading may also
+            // be wrong by as much as itself (a gyro railed at rest): its square joins the excess.
             const T t0 = s_.saturation_time_s;
             const T t1 = t0 + dt;
             const T ex = params_.gyro_saturation_excess_rads;
-            q_tilt += ex * ex * (t1 * t1 - t0 * t0);
+            q_tilt += (ex * ex + norm_squared(w)) * (t1 * t1 - t0 * t0);
             s_.saturation_time_s = t1;
         } else {
             s_.saturation_time_s = T(0);
@@ -760,7 +761,9 @@ public:
     T tilt_sigma_rad() const noexcept {
         const T so = calibrated_ && calibration_.offset_sigma_g > T(0) ? calibration_.offset_sigma_g
                                                                       : params_.acc_offset_sigma_g;
-        T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * so * so;
+        // The tilt noise gathered since the last filter step counts too (a railed gyro spins the
+        // attitude within a period).
+        T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * (so * so + s_.interval.q_tilt);
         if (s_.tilt_unconfirmed) v += s_.unconfirmed_var_rad2;
         return v > T(0) ? std::sqrt(v) : T(0);
     }
