@@ -447,9 +447,9 @@ struct DynamicInclinometerState {
     // them (the clock-restart rule of update()).
     std::uint8_t behind_count = 0;
     T behind_time_s = T(0);
-    // Faults (docs/fusion.md, Time, gaps, bad samples): the raw readings of the last sample in
-    // and the raw rate of the last one accepted, a gyro jump held back as a possible spike, and
-    // a tilt re-initialised after a gap that no rest has confirmed yet.
+    // Faults (docs/fusion.md, Time, gaps, bad samples): the raw readings of the last sample in,
+    // a gyro jump held back as a possible spike, and a tilt re-initialised after a gap that no
+    // rest has confirmed yet.
     Vec3<T> acc_in_g{};
     Vec3<T> gyr_in_rads{};
     Vec3<T> spike_rads{};
