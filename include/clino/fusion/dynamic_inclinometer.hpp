@@ -345,11 +345,11 @@ FusionParamRange<T> fusion_param_range(int i) noexcept {
 // bool, so the offset addresses it).
 template <typename T>
 T& fusion_param_value(DynamicInclinometerParams<T>& p, const FusionParamRange<T>& r) noexcept {
-    return *reinterpret_cast<T*>(reinterpret_cast<unsigned char*>(&p) + r.offset);
+    return *static_cast<T*>(static_cast<void*>(reinterpret_cast<unsigned char*>(&p) + r.offset));
 }
 template <typename T>
 T fusion_param_value(const DynamicInclinometerParams<T>& p, const FusionParamRange<T>& r) noexcept {
-    return *reinterpret_cast<const T*>(reinterpret_cast<const unsigned char*>(&p) + r.offset);
+    return *static_cast<const T*>(static_cast<const void*>(reinterpret_cast<const unsigned char*>(&p) + r.offset));
 }
 
 // One input sample. Sensor frame; the accelerometer reads +1 g on the axis pointing up.
