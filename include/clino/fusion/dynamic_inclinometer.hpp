@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -59,7 +60,8 @@ enum class FusionConfigError : std::uint8_t {
     kZero,        // a parameter that must be positive is zero
     kSampleRate,  // sample_rate_hz is negative, NaN or infinite
     kBiasSigma,   // gyro_bias_sigma_max_rads < gyro_bias_sigma_init_rads
-    kSaturation,  // saturation_fraction outside (0, 1]
+    kSaturation,  // saturation_fraction outside [0.5, 1]
+    kRange,       // a parameter outside its stated range (fusion_param_range())
 };
 
 inline const char* describe(FusionConfigError e) noexcept {
@@ -69,7 +71,8 @@ inline const char* describe(FusionConfigError e) noexcept {
         case FusionConfigError::kZero: return "noise densities, sigmas, time constants, the gate and the gap must be positive";
         case FusionConfigError::kSampleRate: return "sample rate must be 0 (from time stamps) or a positive number of Hz";
         case FusionConfigError::kBiasSigma: return "gyro_bias_sigma_max must be at least gyro_bias_sigma_init";
-        case FusionConfigError::kSaturation: return "saturation fraction must lie in (0, 1]";
+        case FusionConfigError::kSaturation: return "saturation fraction must lie in [0.5, 1]";
+        case FusionConfigError::kRange: return "outside the stated range";
     }
     return "unknown error";
 }
@@ -90,8 +93,9 @@ constexpr int fusion_index(int i, int j) noexcept {
 template <typename T>
 constexpr T kGravity_mps2 = T(9.80665);
 
-// Every parameter: unit in the name, default, range, and why the default (docs/fusion.md has the
-// table). None depends on the sample rate.
+// Every parameter: unit in the name, default, the range it was chosen for, and why the default
+// (docs/fusion.md has the table). The range configure() accepts is fusion_param_range() below.
+// None depends on the sample rate.
 template <typename T>
 struct DynamicInclinometerParams {
     // ---- gyroscope ----
@@ -123,6 +127,12 @@ struct DynamicInclinometerParams {
     T gyro_full_scale_rads = T(0);
     // 1 sigma of the unknown rate beyond the full scale while saturated, rad/s. Default 200 deg/s.
     T gyro_saturation_excess_rads = T(200) * kRadPerDeg<T>;
+    // A rate that jumps by more than this from the last accepted sample, and that the next
+    // sample does not repeat, is a spike (a bit error, a glitch on the bus): the sample is
+    // refused (flag invalid). A real step in the rate is taken one sample later. Default 10 rad/s
+    // (573 deg/s in one sample: a hand turns 500 rad/s^2 at most, 5 rad/s in a 100 Hz period).
+    // 0: no check.
+    T gyro_spike_rads = T(10);
 
     // ---- accelerometer ----
     // White noise density, g/sqrt(Hz). Default 300 ug/sqrt(Hz) (consumer IMUs: 70-400). Range (0, 0.01].
@@ -134,7 +144,7 @@ struct DynamicInclinometerParams {
     // filter. A calibration with offset_sigma_g (clino calibrate) replaces it. Default 0.005 g
     // (a factory- or user-calibrated part; untrimmed MEMS offsets are 0.02-0.05 g). Range [0, 0.1].
     T acc_offset_sigma_g = T(0.005);
-    // Fraction of a full scale that counts as saturated. Default 0.98, range (0, 1].
+    // Fraction of a full scale that counts as saturated. Default 0.98, range [0.5, 1].
     T saturation_fraction = T(0.98);
 
     // ---- external acceleration ----
@@ -230,6 +240,118 @@ struct DynamicInclinometerParams {
     T init_tilt_sigma_rad = T(10) * kRadPerDeg<T>;
 };
 
+// The accepted range of a parameter, in the struct's units: lo <= value <= hi, or exactly 0 where
+// zero_is_off (a check that 0 switches off). configure() refuses anything else; across these
+// ranges, ends included, every output stays finite (tests/fuzz/estimators_fuzz_test.cpp draws
+// the parameters from them). The ranges are wide: a value no part or motion needs, but no more
+// than the arithmetic of the filter stands (1e200 squared is no longer a number).
+template <typename T>
+struct FusionParamRange {
+    std::size_t offset;  // of the field in DynamicInclinometerParams<T> (fusion_param_value())
+    T lo;
+    T hi;
+    bool zero_is_off;
+};
+
+inline constexpr int kFusionParamRanges = 43;
+
+namespace detail {
+// A range end in one byte (the table is flash on an MCU): 0 is zero, else m 10^e with m = 1, 2
+// or 5 (bits 7-6: 1, 2, 3), e + 12 in bits 5-1, bit 0: in degrees (the value times pi/180).
+constexpr std::uint8_t rc(int m, int e, bool degrees = false) {
+    return static_cast<std::uint8_t>(((m == 1 ? 1 : m == 2 ? 2 : 3) << 6) | ((e + 12) << 1) | (degrees ? 1 : 0));
+}
+
+template <typename T>
+T range_end(std::uint8_t c) noexcept {
+    if (c == 0) return T(0);
+    const int m = c >> 6;
+    T v = m == 1 ? T(1) : (m == 2 ? T(2) : T(5));
+    for (int e = ((c >> 1) & 31) - 12; e != 0; e += e > 0 ? -1 : 1) v = e > 0 ? v * T(10) : v / T(10);
+    return (c & 1) != 0 ? v * kRadPerDeg<T> : v;
+}
+
+// An entry: the field's index in the struct (its offset / sizeof(T), bits 5-0; bit 7: zero
+// switches the check off) and the two ends.
+struct FusionRangeCode {
+    std::uint8_t field, lo, hi;
+};
+
+constexpr std::uint8_t range_field(std::size_t offset, std::size_t size, bool zero_is_off) {
+    return static_cast<std::uint8_t>(offset / size | (zero_is_off ? 0x80u : 0u));
+}
+
+template <typename T>
+const FusionRangeCode* fusion_range_codes() noexcept {
+    using P = DynamicInclinometerParams<T>;
+    const auto f = [](std::size_t offset, bool zero_is_off) constexpr { return range_field(offset, sizeof(T), zero_is_off); };
+    static constexpr FusionRangeCode r[kFusionParamRanges] = {
+        {f(offsetof(P, gyro_noise_density_rads_per_rthz), false), rc(1, -5, true), rc(1, 0, true)},
+        {f(offsetof(P, gyro_bias_walk_rads_per_rts), false), 0, rc(1, 0, true)},
+        {f(offsetof(P, gyro_bias_sigma_init_rads), false), rc(1, -4, true), rc(1, 2, true)},
+        {f(offsetof(P, gyro_bias_sigma_max_rads), false), rc(1, -4, true), rc(1, 2, true)},
+        {f(offsetof(P, gyro_scale_noise_per_rthz), false), 0, rc(1, -1)},
+        {f(offsetof(P, gyro_delay_periods), false), 0, rc(5, 0)},
+        {f(offsetof(P, gyro_full_scale_rads), true), rc(1, 1, true), rc(1, 4)},
+        {f(offsetof(P, gyro_saturation_excess_rads), false), 0, rc(1, 4, true)},
+        {f(offsetof(P, gyro_spike_rads), true), rc(1, -1), rc(1, 4)},
+        {f(offsetof(P, acc_noise_density_g_per_rthz), false), rc(1, -7), rc(1, -2)},
+        {f(offsetof(P, acc_full_scale_g), true), rc(1, 0), rc(2, 2)},
+        {f(offsetof(P, acc_offset_sigma_g), false), 0, rc(1, -1)},
+        {f(offsetof(P, saturation_fraction), false), rc(5, -1), rc(1, 0)},
+        {f(offsetof(P, ext_acc_floor_g), false), rc(1, -4), rc(1, 0)},
+        {f(offsetof(P, ext_acc_time_constant_s), false), rc(1, -2), rc(1, 2)},
+        {f(offsetof(P, ext_acc_correlation_time_s), false), rc(1, -3), rc(1, 1)},
+        {f(offsetof(P, ext_acc_flag_g), false), 0, rc(1, 1)},
+        {f(offsetof(P, gate_sigma), false), rc(1, 0), rc(1, 3)},
+        {f(offsetof(P, reject_timeout_s), false), rc(1, -2), rc(1, 4)},
+        {f(offsetof(P, velocity_sigma_mps), false), rc(1, -3), rc(1, 2)},
+        {f(offsetof(P, velocity_correlation_time_s), false), rc(1, -3), rc(1, 2)},
+        {f(offsetof(P, velocity_time_constant_s), false), rc(1, -2), rc(1, 3)},
+        {f(offsetof(P, motion_frequency_hz), false), rc(1, -2), rc(1, 2)},
+        {f(offsetof(P, rest_velocity_sigma_mps), false), rc(1, -4), rc(1, 0)},
+        {f(offsetof(P, velocity_max_mps), false), rc(1, -2), rc(1, 3)},
+        {f(offsetof(P, rest_min_duration_s), false), rc(5, -2), rc(5, 1)},
+        {f(offsetof(P, rest_filter_time_constant_s), false), rc(1, -2), rc(1, 1)},
+        {f(offsetof(P, rest_gyro_deviation_rads), false), 0, rc(1, 2, true)},
+        {f(offsetof(P, rest_acc_deviation_g), false), 0, rc(1, 0)},
+        {f(offsetof(P, rest_acc_drift_g), false), 0, rc(1, 0)},
+        {f(offsetof(P, rest_rate_rads), false), 0, rc(1, 2, true)},
+        {f(offsetof(P, rest_tilt_rad), false), 0, rc(5, 1, true)},
+        {f(offsetof(P, tilt_reset_still_s), false), rc(1, -1), rc(1, 6)},
+        {f(offsetof(P, tilt_reset_rate_rads), false), 0, rc(1, 1, true)},
+        {f(offsetof(P, temp_time_constant_s), false), rc(1, -2), rc(1, 3)},
+        {f(offsetof(P, tempco_sigma_rads_per_degc), false), 0, rc(1, 0, true)},
+        {f(offsetof(P, tempco_memory_s), false), rc(1, 0), rc(1, 7)},
+        {f(offsetof(P, tempco_min_spread_degc), false), 0, rc(1, 2)},
+        {f(offsetof(P, tempco_sample_interval_s), false), rc(1, -2), rc(1, 4)},
+        {f(offsetof(P, sample_rate_hz), true), rc(1, -1), rc(1, 5)},
+        {f(offsetof(P, max_gap_s), false), rc(1, -4), rc(1, 4)},
+        {f(offsetof(P, filter_period_s), false), rc(1, -4), rc(5, -2)},
+        {f(offsetof(P, init_tilt_sigma_rad), false), rc(1, -1, true), rc(1, 2, true)},
+    };
+    return r;
+}
+}  // namespace detail
+
+// Range i of kFusionParamRanges.
+template <typename T>
+FusionParamRange<T> fusion_param_range(int i) noexcept {
+    const detail::FusionRangeCode& c = detail::fusion_range_codes<T>()[i];
+    return {(c.field & 0x3fu) * sizeof(T), detail::range_end<T>(c.lo), detail::range_end<T>(c.hi), (c.field & 0x80u) != 0};
+}
+
+// The field a range is about (DynamicInclinometerParams is a standard-layout struct of T and one
+// bool, so the offset addresses it).
+template <typename T>
+T& fusion_param_value(DynamicInclinometerParams<T>& p, const FusionParamRange<T>& r) noexcept {
+    return *static_cast<T*>(static_cast<void*>(reinterpret_cast<unsigned char*>(&p) + r.offset));
+}
+template <typename T>
+T fusion_param_value(const DynamicInclinometerParams<T>& p, const FusionParamRange<T>& r) noexcept {
+    return *static_cast<const T*>(static_cast<const void*>(reinterpret_cast<const unsigned char*>(&p) + r.offset));
+}
+
 // One input sample. Sensor frame; the accelerometer reads +1 g on the axis pointing up.
 template <typename T>
 struct FusionSample {
@@ -239,7 +361,8 @@ struct FusionSample {
     T temp_degc = std::numeric_limits<T>::quiet_NaN();   // die temperature, degC; NaN: none
     // The time since the previous sample, s, when the caller knows it better than a difference of
     // time stamps (a float time stamp beyond ~1 h has too few digits for a 1 ms step; an MCU has
-    // its timer). When finite and > 0 it is used, and time_s is only carried.
+    // its timer). When finite it is used, and time_s is only carried (<= 0: the sample is not
+    // after the last accepted one, as a late stamp).
     T dt_s = std::numeric_limits<T>::quiet_NaN();
 };
 
@@ -324,6 +447,16 @@ struct DynamicInclinometerState {
     // them (the clock-restart rule of update()).
     std::uint8_t behind_count = 0;
     T behind_time_s = T(0);
+    // Faults (docs/fusion.md, Time, gaps, bad samples): the raw readings of the last sample in,
+    // a gyro jump held back as a possible spike, and a tilt re-initialised after a gap that no
+    // rest has confirmed yet.
+    Vec3<T> acc_in_g{};
+    Vec3<T> gyr_in_rads{};
+    Vec3<T> spike_rads{};
+    bool spike_pending = false;
+    bool missed_before = false;  // the last sample had samples missing before it
+    bool tilt_unconfirmed = false;
+    T unconfirmed_var_rad2 = T(0);  // what err_deg adds until then: the re-initialisation's own tilt variance
 };
 
 // Everything the user reads per sample.
@@ -336,7 +469,7 @@ struct DynamicInclinometerOutput {
     Vec3<T> gravity_g;        // what gravity alone makes the accelerometer read (= up, 1 g)
     Vec3<T> linear_acc_g;     // calibrated reading minus gravity, sensor frame, g
     Vec3<T> gyro_bias_rads;   // bias estimate, sensor frame
-    T tilt_sigma_rad;         // predicted RMS tilt error: sqrt(P_ex + P_ey + 2 offset sigma^2)
+    T tilt_sigma_rad;         // predicted RMS tilt error: sqrt(P_ex + P_ey + 2 (offset sigma^2 + tilt noise since the last step)), more while unconfirmed
     std::uint16_t flags;
 };
 
@@ -384,37 +517,19 @@ public:
     }
 
     static FusionConfigError validate(const Params& p) noexcept {
-        const T positive[] = {p.gyro_noise_density_rads_per_rthz, p.gyro_bias_sigma_init_rads,
-                              p.acc_noise_density_g_per_rthz,     p.ext_acc_floor_g,
-                              p.ext_acc_time_constant_s,          p.ext_acc_correlation_time_s,
-                              p.gate_sigma,                       p.reject_timeout_s,
-                              p.velocity_sigma_mps,               p.velocity_correlation_time_s,
-                              p.velocity_time_constant_s,         p.motion_frequency_hz,
-                              p.rest_velocity_sigma_mps,          p.velocity_max_mps,
-                              p.rest_min_duration_s,              p.tilt_reset_still_s,
-                              p.rest_filter_time_constant_s,      p.temp_time_constant_s,
-                              p.tempco_memory_s,                  p.tempco_sample_interval_s,
-                              p.max_gap_s,                        p.filter_period_s,
-                              p.init_tilt_sigma_rad};
-        const T non_negative[] = {p.gyro_bias_walk_rads_per_rts, p.gyro_bias_sigma_max_rads,
-                                  p.gyro_scale_noise_per_rthz,   p.gyro_delay_periods,
-                                  p.gyro_full_scale_rads,        p.gyro_saturation_excess_rads,
-                                  p.acc_full_scale_g,            p.acc_offset_sigma_g,
-                                  p.ext_acc_flag_g,
-                                  p.rest_gyro_deviation_rads,    p.rest_acc_deviation_g,
-                                  p.rest_rate_rads,              p.rest_tilt_rad,
-                                  p.rest_acc_drift_g,            p.tilt_reset_rate_rads,
-                                  p.tempco_sigma_rads_per_degc,
-                                  p.tempco_min_spread_degc};
-        for (T v : non_negative)
-            if (!(v >= T(0)) || !std::isfinite(v)) return FusionConfigError::kNegative;
-        for (T v : positive) {
-            if (!(v >= T(0)) || !std::isfinite(v)) return FusionConfigError::kNegative;
-            if (!(v > T(0))) return FusionConfigError::kZero;
-        }
         if (!(p.sample_rate_hz >= T(0)) || !std::isfinite(p.sample_rate_hz)) return FusionConfigError::kSampleRate;
+        if (!(p.saturation_fraction >= T(0.5) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
+        // The ranges (fusion_param_range()) hold every other check of a single value: what lies
+        // outside is negative or not a number, zero where zero does not work, or too large.
+        for (int i = 0; i < kFusionParamRanges; ++i) {
+            const FusionParamRange<T> r = fusion_param_range<T>(i);
+            const T v = fusion_param_value(p, r);
+            if (r.zero_is_off && v == T(0)) continue;
+            if (v >= r.lo && v <= r.hi) continue;
+            if (!(v >= T(0)) || !std::isfinite(v)) return FusionConfigError::kNegative;
+            return v == T(0) ? FusionConfigError::kZero : FusionConfigError::kRange;
+        }
         if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) return FusionConfigError::kBiasSigma;
-        if (!(p.saturation_fraction > T(0) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
         return FusionConfigError::kNone;
     }
 
@@ -473,12 +588,13 @@ public:
         // calibration maps to the device frame, which this filter does not use.
         const Vec3<T> a = calibrated_ ? calibration_.apply_sensor(in.acc_g, in.temp_degc) : in.acc_g;
         if (!plausible(a) || !plausible_rate(in.gyr_rads)) return reject();
+        if (faulty(in)) return reject();
 
         // Time step: given, from the time stamps, else one nominal period.
         const bool stamped = !std::isnan(in.time_s);
         T dt = T(0);
         if (s_.initialised) {
-            if (in.dt_s > T(0) && std::isfinite(in.dt_s)) dt = in.dt_s;
+            if (std::isfinite(in.dt_s)) dt = in.dt_s;
             else if (stamped && !std::isnan(s_.time_s)) dt = in.time_s - s_.time_s;
             else if (params_.sample_rate_hz > T(0)) dt = T(1) / params_.sample_rate_hz;
             else return reject();  // no way to know the step
@@ -506,15 +622,24 @@ public:
                 const T q = params_.gyro_bias_walk_rads_per_rts * params_.gyro_bias_walk_rads_per_rts * gap_s;
                 for (int i = 2; i < 5; ++i) add_bias_variance(i, q);
             }
+            const T ext_var_before = s_.ext_var_g2;
             if (!initialise(a, in)) return reject();
+            s_.tilt_unconfirmed = gap;  // one sample after a gap may be taken in motion
+            if (gap) widen_reinitialised_tilt(a, ext_var_before);
             s_.time_s = new_time;
             s_.flags = static_cast<std::uint16_t>(kFusionReinitialised | (gap ? kFusionGap : 0));
             if (step != nullptr) step->recorded = true;
             return s_.flags;
         }
         s_.time_s = new_time;
-        if (std::fabs(dt - s_.sample_dt_s) > s_.sample_dt_s * T(1.0 / 256.0)) update_sample_coefficients(dt);
-        std::uint16_t flags = 0;
+        const T nominal_dt = s_.sample_dt_s;
+        // Samples missing before this one; twice in a row is a new rate instead.
+        const bool missed = nominal_dt > T(0) && dt > T(1.5) * nominal_dt && !s_.missed_before;
+        s_.missed_before = missed;
+        // Missing samples keep the coefficients of the rate (the output's gyro lead among them):
+        // what the gap adds to the tilt variance is missed_rotation_variance()'s.
+        if (!missed && std::fabs(dt - s_.sample_dt_s) > s_.sample_dt_s * T(1.0 / 256.0)) update_sample_coefficients(dt);
+        std::uint16_t flags = missed ? kFusionGap : std::uint16_t{0};
 
         // Saturation, on the raw readings (clipping happens in the sensor).
         const bool acc_sat = saturated(in.acc_g, params_.acc_full_scale_g);
@@ -526,6 +651,8 @@ public:
 
         // ---- nominal state: attitude and velocity ----
         const Vec3<T> w = in.gyr_rads - s_.bias_rads;
+        const T missed_tilt_var = missed ? missed_rotation_variance(dt, nominal_dt, w) : T(0);
+        if (missed) unconfirm_after_missed(missed_tilt_var);
         s_.rate_rads = w;
         s_.q = renormalized(s_.q * quaternion_from_rotation_vector(dt * w));
         const Mat3<T> R = rotation_matrix(s_.q);
@@ -541,14 +668,15 @@ public:
 
         // ---- the error transition of this sample, accumulated ----
         FusionInterval<T>& iv = s_.interval;
-        T q_tilt = s_.q_gyro + s_.q_scale * norm_squared(w);
+        T q_tilt = s_.q_gyro + s_.q_scale * norm_squared(w) + missed_tilt_var;
         if (gyr_sat) {
             // The rate beyond the full scale is unknown and persists: its angle grows
-            // linearly, so the variance follows (excess * t_sat)^2.
+            // linearly, so the variance follows (excess * t_sat)^2. A railed reading may also
+            // be wrong by as much as itself (a gyro railed at rest): its square joins the excess.
             const T t0 = s_.saturation_time_s;
             const T t1 = t0 + dt;
             const T ex = params_.gyro_saturation_excess_rads;
-            q_tilt += ex * ex * (t1 * t1 - t0 * t0);
+            q_tilt += (ex * ex + norm_squared(w)) * (t1 * t1 - t0 * t0);
             s_.saturation_time_s = t1;
         } else {
             s_.saturation_time_s = T(0);
@@ -575,7 +703,7 @@ public:
         T tilt_off2 = std::numeric_limits<T>::infinity();  // squared angle between it and the estimate
         if (!acc_sat && n2 >= ScalarTraits<T>::kTinyNormSquared) {
             const T inv = T(1) / std::sqrt(n2);
-            tilt_off2 = inv * inv * (f.x * f.x + f.y * f.y);
+            tilt_off2 = f.z > T(0) ? inv * inv * (f.x * f.x + f.y * f.y) : T(4);  // beyond 90 deg: off
             const T m = n2 * inv - T(1);  // |a| - 1 g
             const T m2 = m * m;
             iv.f = iv.f + f;
@@ -597,7 +725,12 @@ public:
         }
 
         // ---- filter step: covariance and measurement updates, once per period ----
-        if (iv.time_s >= params_.filter_period_s - T(0.5) * dt) filter_step(rest, step);
+        if (iv.time_s >= params_.filter_period_s - T(0.5) * dt) {
+            filter_step(rest, step);
+            // A filter step at rest took the accelerometer's tilt, as far off as it was (the
+            // update raises the tilt variance until the innovation fits): it confirms the tilt.
+            if (rest) s_.tilt_unconfirmed = false;
+        }
         flags |= s_.step_flags;
         s_.flags = flags;
         return flags;
@@ -640,7 +773,10 @@ public:
     T tilt_sigma_rad() const noexcept {
         const T so = calibrated_ && calibration_.offset_sigma_g > T(0) ? calibration_.offset_sigma_g
                                                                       : params_.acc_offset_sigma_g;
-        const T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * so * so;
+        // The tilt noise gathered since the last filter step counts too (a railed gyro spins the
+        // attitude within a period).
+        T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * (so * so + s_.interval.q_tilt);
+        if (s_.tilt_unconfirmed) v += s_.unconfirmed_var_rad2;
         return v > T(0) ? std::sqrt(v) : T(0);
     }
 
@@ -677,6 +813,99 @@ private:
     std::uint16_t reject() noexcept {
         s_.flags = static_cast<std::uint16_t>(kFusionInvalid | (s_.initialised ? 0 : kFusionNoEstimate));
         return s_.flags;
+    }
+
+    // ---- faults (docs/fusion.md, Time, gaps, bad samples) ----
+    // A sample that must not be used at all: a gyro spike, or a frozen reading. Remembers the
+    // raw readings of every sample in.
+    bool faulty(const FusionSample<T>& in) noexcept {
+        const bool first = !s_.initialised;
+        const bool repeated = !first && in.acc_g.x == s_.acc_in_g.x && in.acc_g.y == s_.acc_in_g.y &&
+                              in.acc_g.z == s_.acc_in_g.z && in.gyr_rads.x == s_.gyr_in_rads.x &&
+                              in.gyr_rads.y == s_.gyr_in_rads.y && in.gyr_rads.z == s_.gyr_in_rads.z;
+        s_.acc_in_g = in.acc_g;
+        s_.gyr_in_rads = in.gyr_rads;
+        if (first) return false;
+        // Frozen: both sensors bit for bit the previous sample while the gyro says the sensor
+        // turns (a stalled bus or logger repeating its last sample; a noisy reading never
+        // repeats on six axes). A still, noise-free reading repeats by nature and does no harm.
+        const T dev = params_.rest_gyro_deviation_rads;
+        if (repeated && norm_squared(s_.rate_rads) > dev * dev) return true;  // the rate repeated, bias-corrected
+        return gyro_spike(in.gyr_rads);
+    }
+
+    // A rate more than gyro_spike_rads from the last accepted one is held back (refused); the
+    // next sample near it makes the jump real (taken from then on), one back near the old rate
+    // makes it a spike.
+    bool gyro_spike(const Vec3<T>& w) noexcept {
+        const T lim = params_.gyro_spike_rads;
+        if (!(lim > T(0))) return false;
+        const T lim2 = lim * lim;
+        const bool pending = s_.spike_pending;
+        s_.spike_pending = false;
+        // The raw rate of the last accepted sample: its bias-corrected rate plus the bias.
+        if (norm_squared(w - (s_.rate_rads + s_.bias_rads)) <= lim2) return false;
+        if (pending && norm_squared(w - s_.spike_rads) <= lim2) return false;
+        s_.spike_pending = true;
+        s_.spike_rads = w;
+        return true;
+    }
+
+    // Samples missing within a step (a short gap below max_gap_s, refused samples): the
+    // integration holds this sample's rate over the whole step, but the rates of the missing
+    // ones are unknown. Their angle error: the rotation itself times the part of a motion cycle the gap spans
+    // (pi motion_frequency_hz times its length, at most 1: within a short gap a rate of the
+    // motion's frequency changes little, over half a cycle it may reverse). Per horizontal
+    // axis half of it.
+    T missed_rotation_variance(T dt, T nominal_dt, const Vec3<T>& w) const noexcept {
+        const T missed = dt - nominal_dt;
+        // The larger rate squared is at most the sum of both squared.
+        const T w2 = norm_squared(w) + norm_squared(s_.rate_rads);
+        T cycle = kPi<T> * params_.motion_frequency_hz * missed;
+        if (cycle > T(1)) cycle = T(1);
+        return T(0.5) * w2 * missed * missed * cycle * cycle;
+    }
+
+    // Missing samples that may hide more tilt than a re-initialisation starts with leave the
+    // tilt as unknown as one: unconfirmed until a rest, err_deg keeping that variance.
+    void unconfirm_after_missed(T missed_tilt_var) noexcept {
+        const T init2 = params_.init_tilt_sigma_rad * params_.init_tilt_sigma_rad;
+        if (!(T(2) * missed_tilt_var > init2)) return;
+        const T v = T(2) * missed_tilt_var + init2;
+        if (!s_.tilt_unconfirmed || v > s_.unconfirmed_var_rad2) s_.unconfirmed_var_rad2 = v;
+        s_.tilt_unconfirmed = true;
+    }
+
+    // Beyond 90 deg between the measured up vector and the estimate the horizontal part of the
+    // unit vector (the sine of the angle) shrinks again: an estimate upside down would look
+    // right. There the measurement keeps the horizontal direction and grows linearly in the
+    // cosine from 1 at 90 deg to pi at 180 deg (within 0.3 rad of the angle; no libm on an MCU).
+    static void far_tilt_measurement(const Vec3<T>& fm, T& z0, T& z1) noexcept {
+        if (fm.z > T(0)) return;
+        const T h2 = fm.x * fm.x + fm.y * fm.y;
+        const T h = std::sqrt(h2);
+        const T magnitude = T(1) - (kPi<T> - T(1)) * fm.z / std::sqrt(h2 + fm.z * fm.z);
+        const T k = magnitude / (h > T(0) ? h : T(1));  // exactly upside down: no direction yet
+        z0 = k * fm.x;
+        z1 = k * fm.y;
+    }
+
+    // A tilt taken from one sample after a gap is off by the external acceleration of that
+    // sample: at least | |a| - 1 g |, and in a motion as shaky as the one before the gap three
+    // sigma of it. The tilt variance grows by the angle that acceleration can tilt the reading.
+    // Until a rest confirms the tilt, err_deg keeps this variance and init_tilt_sigma_rad on top
+    // of the filter's: in a motion that shakes the accelerometer so, its updates cannot find the
+    // tilt either.
+    void widen_reinitialised_tilt(const Vec3<T>& a, T ext_var_before) noexcept {
+        // e = m + 3 sigma_ext, squared at most 2 m^2 + 18 sigma_ext^2, with m ~ (|a|^2 - 1) / 2;
+        // the angle at most e pi / 2 (asin(e) <= e pi / 2), a quarter turn at e = 1.
+        const T m2 = norm_squared(a) - T(1);
+        T e2 = T(0.5) * m2 * m2 + T(18) * ext_var_before;
+        if (!(e2 < T(1))) e2 = T(1);
+        const T v = T(0.5) * (kPi<T> * kPi<T> / T(4)) * e2;
+        s_.P[idx(0, 0)] += v;
+        s_.P[idx(1, 1)] += v;
+        s_.unconfirmed_var_rad2 = T(2) * v + params_.init_tilt_sigma_rad * params_.init_tilt_sigma_rad;
     }
 
     // 1 - exp(-w) for any w >= 0 without libm: halve w into [0, 3], then square back.
@@ -846,7 +1075,8 @@ private:
         if (dx[0] != T(0) || dx[1] != T(0)) {
             const Quaternion<T> c{T(1), T(0.5) * dx[1], T(-0.5) * dx[0], T(0)};
             const T big = dx[0] * dx[0] + dx[1] * dx[1];
-            s_.q = big < T(1e-6) ? renormalized(c * s_.q) : normalized(c * s_.q);
+            s_.q = big < T(1e-6) ? renormalized(c * s_.q)
+                                 : normalized(quaternion_from_rotation_vector(Vec3<T>{dx[1], -dx[0], T(0)}) * s_.q);
         }
         s_.bias_rads = s_.bias_rads + Vec3<T>{dx[2], dx[3], dx[4]};
         s_.vel_mps[0] += dx[5];
@@ -960,8 +1190,9 @@ private:
         if (!(n2 >= ScalarTraits<T>::kTinyNormSquared)) return;  // a free fall: no direction
         const T inv = T(1) / std::sqrt(n2);
         const T m = n2 * inv - T(1);  // |mean a| - 1 g
-        const T z0 = inv * fm.x;
-        const T z1 = inv * fm.y;
+        T z0 = inv * fm.x;
+        T z1 = inv * fm.y;
+        far_tilt_measurement(fm, z0, z1);
         const T r0 = z0 - dx[0];
         const T r1 = z1 - dx[1];
         const T& p00 = s_.P[idx(0, 0)];
@@ -975,7 +1206,9 @@ private:
         // is none beyond the floor: a large innovation there is a tilt error.
         const T m2 = m * m;
         const T from_innovation = T(0.5) * (r0 * r0 + r1 * r1 - p00 - p11) - r_white;
-        const T v_inst = rest ? T(0) : (from_innovation > m2 ? from_innovation : m2);
+        // An unconfirmed tilt (after a gap) may be off by anything: its innovation is no
+        // measure of the external acceleration, |a| - 1 g alone is.
+        const T v_inst = rest ? T(0) : (from_innovation > m2 && !s_.tilt_unconfirmed ? from_innovation : m2);
         s_.ext_var_g2 += s_.alpha_ext * (v_inst - s_.ext_var_g2);
         const T floor2 = params_.ext_acc_floor_g * params_.ext_acc_floor_g;
         T v_ext = s_.ext_var_g2 > floor2 ? s_.ext_var_g2 : floor2;
@@ -987,9 +1220,11 @@ private:
         const T gate2 = params_.gate_sigma * params_.gate_sigma;
         T s00 = p00 + r_meas, s11 = p11 + r_meas;
         T nis = (s11 * r0 * r0 - T(2) * p01 * r0 * r1 + s00 * r1 * r1) / (s00 * s11 - p01 * p01);
-        if (rest && nis > gate2) {
+        const bool tilt_suspect = rest || s_.tilt_unconfirmed;
+        if (tilt_suspect && nis > gate2) {
             // At rest the accelerometer is right: the tilt is off by more than P says. Raise
-            // P_ee until the innovation is consistent, then update.
+            // P_ee until the innovation is consistent, then update. So after a gap until a
+            // rest confirms the tilt: one sample, perhaps shaken, is no better a tilt.
             const T excess = T(0.5) * (r0 * r0 + r1 * r1) - T(0.5) * (s00 + s11);
             if (excess > T(0)) {
                 raise_variance(0, excess, step);
@@ -1006,7 +1241,7 @@ private:
         d.test_ratio = nis / gate2;
         d.ext_acc_sigma_g = std::sqrt(v_ext);
         d.fused = false;
-        if (nis > gate2 && !rest) {
+        if (nis > gate2 && !tilt_suspect) {
             s_.reject_time_s += iv.time_s;
             if (s_.reject_time_s < params_.reject_timeout_s) {
                 flags |= kFusionRejected;
@@ -1079,7 +1314,7 @@ private:
         const T rate2 = norm_squared(s_.rest_gyro_lp - s_.bias_rads);
         if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < p.rest_rate_rads * p.rest_rate_rads + T(9) * tr_bias))
             return false;
-        if (s_.rest_tilt_ok_s >= p.rest_min_duration_s) return true;
+        if (s_.rest_tilt_ok_s >= p.rest_min_duration_s || s_.tilt_unconfirmed) return true;
         // Still for long, and the rate surely near zero: the accelerometer is right (above).
         return s_.rest_time_s >= p.tilt_reset_still_s &&
                rate2 + T(9) * tr_bias < p.tilt_reset_rate_rads * p.tilt_reset_rate_rads;

@@ -28,6 +28,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
     X("gyro_full_scale_dps", "deg/s", gyro_full_scale_rads, kDeg, "gyro full scale; 0: no over-range check")         \
     X("gyro_saturation_excess_dps", "deg/s", gyro_saturation_excess_rads, kDeg,                                       \
       "1 sigma of the unknown rate beyond the full scale")                                                           \
+    X("gyro_spike_dps", "deg/s", gyro_spike_rads, kDeg, "rate jump that the next sample does not repeat: a spike; 0: no check") \
     X("acc_noise_density_ug_per_rthz", "ug/sqrt(Hz)", acc_noise_density_g_per_rthz, 1e-6,                            \
       "accelerometer white noise")                                                                                   \
     X("acc_full_scale_g", "g", acc_full_scale_g, 1.0, "accelerometer full scale; 0: no saturation check")           \
@@ -71,6 +72,21 @@ std::vector<FusionParamInfo> make_table() {
 #undef CLINO_ROW
     t.push_back({"learn_tempco", "0/1", "learn the bias-vs-temperature slope online", nullptr, 1.0});
     return t;
+}
+
+// " LO to HI UNIT[, or 0: off]" in the units of the files, from the core's table.
+std::string range_text(const FusionParamInfo& info) {
+    const FusionParams p{};
+    const auto offset = static_cast<std::size_t>(reinterpret_cast<const unsigned char*>(&(p.*info.field)) -
+                                                 reinterpret_cast<const unsigned char*>(&p));
+    for (int k = 0; k < kFusionParamRanges; ++k) {
+        const FusionParamRange<double> r = fusion_param_range<double>(k);
+        if (r.offset != offset) continue;
+        const std::string unit = std::string(info.unit) == "1" ? "" : " " + std::string(info.unit);
+        return fmt::format(" {:.6g} to {:.6g}{}{}", r.lo / info.to_core, r.hi / info.to_core, unit,
+                           r.zero_is_off ? ", or 0: off" : "");
+    }
+    return "";
 }
 
 std::string names() {
@@ -161,7 +177,11 @@ void check_fusion_params(const FusionParams& p) {
         one.*i.field = p.*i.field;
         const FusionConfigError ei = DynamicInclinometer<double>::validate(one);
         if (ei != FusionConfigError::kNone && ei != FusionConfigError::kBiasSigma)  // that one is a pair
-            throw UsageError(fmt::format("fusion parameter {} = {:.9g}: {}", i.name, get_fusion_param(p, i), describe(ei)));
+            throw UsageError(fmt::format("fusion parameter {} = {:.9g}: {}{}", i.name, get_fusion_param(p, i),
+                                         describe(ei),
+                                         ei == FusionConfigError::kRange        ? range_text(i)
+                                         : ei == FusionConfigError::kSaturation ? std::string()
+                                                                                : " (range" + range_text(i) + ")"));
     }
     throw UsageError(std::string("fusion parameters: ") + describe(e));  // a combination, e.g. max < init
 }
