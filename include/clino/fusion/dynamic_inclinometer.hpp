@@ -52,6 +52,7 @@ inline constexpr std::uint16_t kFusionRejected = 1u << 5;       // accelerometer
 inline constexpr std::uint16_t kFusionReinitialised = 1u << 6;  // tilt (re)initialised from this sample: first sample, gap
 inline constexpr std::uint16_t kFusionGap = 1u << 7;            // the time step exceeded max_gap_s
 inline constexpr std::uint16_t kFusionNoEstimate = 1u << 8;     // no estimate yet: outputs are NaN
+inline constexpr std::uint16_t kFusionSpeedRejected = 1u << 9;  // a speed reading disagreed with the integrated acceleration (slip): not used
 
 enum class FusionConfigError : std::uint8_t {
     kNone = 0,
@@ -60,6 +61,7 @@ enum class FusionConfigError : std::uint8_t {
     kSampleRate,  // sample_rate_hz is negative, NaN or infinite
     kBiasSigma,   // gyro_bias_sigma_max_rads < gyro_bias_sigma_init_rads
     kSaturation,  // saturation_fraction outside (0, 1]
+    kSpeedAxis,   // the speed axis is zero or not finite
 };
 
 inline const char* describe(FusionConfigError e) noexcept {
@@ -70,6 +72,7 @@ inline const char* describe(FusionConfigError e) noexcept {
         case FusionConfigError::kSampleRate: return "sample rate must be 0 (from time stamps) or a positive number of Hz";
         case FusionConfigError::kBiasSigma: return "gyro_bias_sigma_max must be at least gyro_bias_sigma_init";
         case FusionConfigError::kSaturation: return "saturation fraction must lie in (0, 1]";
+        case FusionConfigError::kSpeedAxis: return "the speed axis must be a finite, non-zero vector";
     }
     return "unknown error";
 }
@@ -175,6 +178,31 @@ struct DynamicInclinometerParams {
     // A velocity spread beyond this is no hand: a vehicle or a walk. The prior is then dropped
     // (the velocity is decorrelated from the tilt) until the spread falls again. m/s, default 3.
     T velocity_max_mps = T(3);
+    // A velocity beyond velocity_max_mps for vehicle_detect_s is a vehicle (no hand keeps 3 m/s
+    // for 2 s: 6 m), and the platform stays one for vehicle_memory_s (it stops and drives on). A vehicle's accelerations last seconds
+    // (a speed-up, a curve): while in motion its external acceleration is modelled with
+    // correlation time vehicle_acc_correlation_time_s, so that a sustained one does not average
+    // down into the tilt and the bias. Rest needs a mean rate below vehicle_rest_rate_rads (a
+    // curve at speed is as quiet as a stop: 0.2 deg/s at 25 m/s is 0.009 g lateral) and the
+    // accelerometer mean within vehicle_rest_acc_drift_g of the first quiet sample (a vehicle
+    // starts off as smoothly as that: 0.005 g is reached 0.7 s into a 3 m/s^2 speed-up).
+    T vehicle_detect_s = T(2);                           // s, default 2, range (0, inf)
+    T vehicle_memory_s = T(60);                          // s, default 60, range (0, inf)
+    T vehicle_acc_correlation_time_s = T(10);            // s, default 10 (a speed-up, a curve), range (0, 100]
+    T vehicle_rest_rate_rads = T(0.2) * kRadPerDeg<T>;   // rad/s, default 0.2 deg/s, range (0, inf)
+    T vehicle_rest_acc_drift_g = T(0.005);               // g, default 0.005, range (0, inf)
+
+    // ---- speed aiding (FusionSample::speed_mps: odometer, wheel speed, GNSS) ----
+    // The vehicle moves along this sensor-frame axis (normalised; it need not be a unit
+    // vector): its velocity is speed * axis, so its acceleration is d(speed)/dt * axis plus the
+    // centripetal rate x (speed * axis). Default +x.
+    T speed_axis_x = T(1);
+    T speed_axis_y = T(0);
+    T speed_axis_z = T(0);
+    T speed_noise_mps = T(0.1);   // 1 sigma of one speed reading, m/s. Default 0.1, range (0, 100]
+    // Without an accepted speed for this long the velocity is free again (the unaided model),
+    // and the next speed re-starts the aiding. s, default 1, range (0, inf).
+    T speed_timeout_s = T(1);
 
     // ---- rest detection ----
     // Rest: for at least rest_min_duration_s every sample is quiet: the rate within
@@ -241,6 +269,9 @@ struct FusionSample {
     // time stamps (a float time stamp beyond ~1 h has too few digits for a 1 ms step; an MCU has
     // its timer). When finite and > 0 it is used, and time_s is only carried.
     T dt_s = std::numeric_limits<T>::quiet_NaN();
+    // Forward speed along params.speed_axis, m/s (odometer, wheel speed, GNSS), at any rate;
+    // NaN: none with this sample.
+    T speed_mps = std::numeric_limits<T>::quiet_NaN();
 };
 
 // What the last filter step did (the PX4 EKF2 innovation record).
@@ -270,6 +301,8 @@ struct FusionInterval {
     Vec3<T> gyr_rest{};       // sum of the raw rates of the samples at rest
     T rest_time_s = T(0);
     int rest_samples = 0;
+    T speed_v[2] = {T(0), T(0)};  // sum of the velocities the speed readings say, carried to the step's end
+    int speed_samples = 0;
 };
 
 // Everything that changes per sample: copy it to checkpoint, set_state() to restore.
@@ -301,6 +334,7 @@ struct DynamicInclinometerState {
     T alpha_vel = T(1);
     T ext_per_step = T(1);    // max(1, ext_acc_correlation_time_s / step)
     T vel_per_step = T(1);    // max(1, velocity_correlation_time_s / step)
+    T vehicle_per_step = T(1);  // max(1, vehicle_acc_correlation_time_s / step)
 
     Vec3<T> rest_gyro_lp{};   // rest detection: low-passes since the quiet began
     Vec3<T> rest_acc_lp{};
@@ -309,6 +343,12 @@ struct DynamicInclinometerState {
     T rest_tilt_ok_s = T(0);  // ... and the accelerometer in line with the tilt
     T ext_var_g2 = T(0);      // external-acceleration variance estimate per axis
     T vel_var_m2s2 = T(0);    // velocity variance estimate per axis
+    T vehicle_time_s = T(0);  // > 0: a vehicle was seen within vehicle_memory_s (time left)
+    T vehicle_evidence_s = T(0);  // how long the velocity has been beyond velocity_max_mps
+    T speed_mps = T(0);       // last speed reading (the centripetal compensation)
+    T speed_age_s = T(0);     // time since the last accepted speed
+    T speed_reject_s = T(0);  // consecutive rejected speed readings
+    bool speed_locked = false;  // the velocity follows the speed readings (speed aiding on)
     T reject_time_s = T(0);   // consecutive rejected accelerometer updates
     T rest_reject_time_s = T(0);  // consecutive rejected zero-rate updates
     T saturation_time_s = T(0);  // consecutive gyro over-range
@@ -373,6 +413,9 @@ public:
         const FusionConfigError e = validate(p);
         if (e != FusionConfigError::kNone) return e;
         params_ = p;
+        const T inv = T(1) / std::sqrt(p.speed_axis_x * p.speed_axis_x + p.speed_axis_y * p.speed_axis_y +
+                                       p.speed_axis_z * p.speed_axis_z);
+        speed_axis_ = {inv * p.speed_axis_x, inv * p.speed_axis_y, inv * p.speed_axis_z};
         reset();
         return FusionConfigError::kNone;
     }
@@ -385,6 +428,11 @@ public:
                               p.velocity_sigma_mps,               p.velocity_correlation_time_s,
                               p.velocity_time_constant_s,         p.motion_frequency_hz,
                               p.rest_velocity_sigma_mps,          p.velocity_max_mps,
+                              p.vehicle_memory_s,                 p.vehicle_acc_correlation_time_s,
+                              p.vehicle_detect_s,
+                              p.vehicle_rest_rate_rads,           p.vehicle_rest_acc_drift_g,
+                              p.speed_noise_mps,
+                              p.speed_timeout_s,
                               p.rest_min_duration_s,              p.tilt_reset_still_s,
                               p.rest_filter_time_constant_s,      p.temp_time_constant_s,
                               p.tempco_memory_s,                  p.tempco_sample_interval_s,
@@ -409,6 +457,8 @@ public:
         if (!(p.sample_rate_hz >= T(0)) || !std::isfinite(p.sample_rate_hz)) return FusionConfigError::kSampleRate;
         if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) return FusionConfigError::kBiasSigma;
         if (!(p.saturation_fraction > T(0) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
+        const T axis2 = p.speed_axis_x * p.speed_axis_x + p.speed_axis_y * p.speed_axis_y + p.speed_axis_z * p.speed_axis_z;
+        if (!(axis2 > T(0)) || !std::isfinite(axis2)) return FusionConfigError::kSpeedAxis;
         return FusionConfigError::kNone;
     }
 
@@ -526,9 +576,23 @@ public:
         s_.vel_mps[0] += kGravity_mps2<T> * dt * f.x;
         s_.vel_mps[1] += kGravity_mps2<T> * dt * f.y;
         s_.acc_g = a;
+        FusionInterval<T>& iv = s_.interval;
+
+        // ---- speed: the velocity it says, s (R u)_xy, carried to the end of the step ----
+        if (iv.speed_samples > 0) {
+            const T gdt = kGravity_mps2<T> * dt * static_cast<T>(iv.speed_samples);
+            iv.speed_v[0] += gdt * f.x;
+            iv.speed_v[1] += gdt * f.y;
+        }
+        if (std::fabs(in.speed_mps) < T(1000)) {  // false for NaN
+            const Vec3<T> ue = R * speed_axis_;
+            iv.speed_v[0] += in.speed_mps * ue.x;
+            iv.speed_v[1] += in.speed_mps * ue.y;
+            ++iv.speed_samples;
+            s_.speed_mps = in.speed_mps;
+        }
 
         // ---- the error transition of this sample, accumulated ----
-        FusionInterval<T>& iv = s_.interval;
         T q_tilt = s_.q_gyro + s_.q_scale * norm_squared(w);
         if (gyr_sat) {
             // The rate beyond the full scale is unknown and persists: its angle grows
@@ -566,7 +630,8 @@ public:
             tilt_off2 = inv * inv * (f.x * f.x + f.y * f.y);
             const T m = n2 * inv - T(1);  // |a| - 1 g
             const T m2 = m * m;
-            iv.f = iv.f + f;
+            // Aided, the centripetal acceleration w x (s u) of the vehicle is no external one.
+            iv.f = iv.f + (s_.speed_locked ? R * (a - (s_.speed_mps / kGravity_mps2<T>) * cross(w, speed_axis_)) : f);
             iv.acc_time_s += dt;
             ++iv.acc_samples;
             if (m2 > params_.ext_acc_flag_g * params_.ext_acc_flag_g) flags |= kFusionExternalAcc;
@@ -703,6 +768,8 @@ private:
         s_.ext_per_step = e > T(1) ? e : T(1);
         const T v = p.velocity_correlation_time_s / step;
         s_.vel_per_step = v > T(1) ? v : T(1);
+        const T c = p.vehicle_acc_correlation_time_s / step;
+        s_.vehicle_per_step = c > T(1) ? c : T(1);
     }
 
     // Tilt from one accelerometer reading; the bias (and its uncertainty) is kept if known.
@@ -726,6 +793,7 @@ private:
         reset_velocity();
         s_.vel_mps[0] = s_.vel_mps[1] = T(0);
         s_.vel_var_m2s2 = T(0);
+        s_.speed_locked = false;
         s_.q = quaternion_from_up(a);
         s_.acc_g = a;
         s_.rate_rads = Vec3<T>{};
@@ -757,6 +825,7 @@ private:
         if (std::fabs(iv.time_s - s_.step_dt_s) > s_.step_dt_s * T(1.0 / 256.0)) update_step_coefficients(iv.time_s);
         predict_covariance(iv);
         for (int i = 2; i < 5; ++i) add_bias_variance(i, s_.q_bias);
+        if (s_.vehicle_time_s > T(0)) s_.vehicle_time_s -= iv.time_s;
         if (step != nullptr) {
             step->recorded = true;
             step->chained = true;
@@ -807,10 +876,13 @@ private:
             }
             // Zero velocity. A velocity far from zero was integrated from an acceleration the
             // prior had already let go (a vehicle that stopped): reset it without touching the tilt.
+            // With the speed the velocity is measured (a vehicle cruising straight is as quiet as a
+            // stop): no zero velocity.
             const T rv = params_.rest_velocity_sigma_mps * params_.rest_velocity_sigma_mps;
             const T v0 = s_.vel_mps[0] + dx[5], v1 = s_.vel_mps[1] + dx[6];
             const T sv = s_.P[idx(5, 5)] + s_.P[idx(6, 6)] + T(2) * rv;
-            if (v0 * v0 + v1 * v1 > params_.gate_sigma * params_.gate_sigma * sv) {
+            if (s_.speed_locked || iv.speed_samples > 0) {
+            } else if (v0 * v0 + v1 * v1 > params_.gate_sigma * params_.gate_sigma * sv) {
                 reset_velocity();
                 s_.vel_mps[0] = s_.vel_mps[1] = T(0);
                 dx[5] = dx[6] = T(0);
@@ -820,9 +892,11 @@ private:
             }
             s_.vel_var_m2s2 = T(0);
             s_.diag.velocity_sigma_mps = params_.rest_velocity_sigma_mps;
-        } else {
+        } else if (!s_.speed_locked && iv.speed_samples == 0) {
             update_velocity(dx, flags);
         }
+        if (iv.speed_samples > 0) update_speed(dx, flags);
+        else if (s_.speed_locked && (s_.speed_age_s += iv.time_s) > params_.speed_timeout_s) s_.speed_locked = false;
         if (iv.acc_samples > 0) update_accelerometer(dx, rest, flags);
 
         // ---- inject the error estimate into the nominal state ----
@@ -885,7 +959,16 @@ private:
         // floor, and at least what the external acceleration implies at the motion frequency.
         const T inst = T(0.5) * (n0 * n0 + n1 * n1 - p55 - p66);
         s_.vel_var_m2s2 += s_.alpha_vel * (inst - s_.vel_var_m2s2);
-        if (s_.vel_var_m2s2 > params_.velocity_max_mps * params_.velocity_max_mps) {
+        const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
+        const bool fast = s_.vel_mps[0] * s_.vel_mps[0] + s_.vel_mps[1] * s_.vel_mps[1] > vmax2;
+        s_.vehicle_evidence_s = fast ? s_.vehicle_evidence_s + s_.interval.time_s : T(0);
+        if (s_.vehicle_evidence_s >= params_.vehicle_detect_s) s_.vehicle_time_s = params_.vehicle_memory_s;
+        if (s_.vehicle_time_s > T(0)) {  // a vehicle's velocity is not bounded: no prior
+            reset_velocity();
+            s_.diag.velocity_sigma_mps = std::numeric_limits<T>::infinity();
+            return;
+        }
+        if (s_.vel_var_m2s2 > vmax2) {
             reset_velocity();  // no hand moves like this: the prior does not hold
             flags |= kFusionExternalAcc;
             return;
@@ -922,6 +1005,50 @@ private:
         P[idx(5, 6)] = T(0);
     }
 
+    // Speed aiding: the velocity the speed readings of the step say, s (R u)_xy (their mean,
+    // each carried to the step's end by the specific force since), against the integrated
+    // velocity. A tilt error makes that velocity drift at g e: the speed removes the vehicle's
+    // longitudinal acceleration in integrated form (a differentiated 0.1 m/s at 20 Hz would be
+    // 3 m/s^2 of noise), and its cross part (zero: a vehicle does not slide) the lateral one. A
+    // reading beyond the gate (wheel slip, a wrong reading) is rejected and flagged; rejections
+    // for reject_timeout_s, or no velocity tied to the speed yet, restart the velocity from the
+    // speed without touching the tilt.
+    void update_speed(T (&dx)[kFusionStates], std::uint16_t& flags) noexcept {
+        FusionInterval<T>& iv = s_.interval;
+        const T n = static_cast<T>(iv.speed_samples);
+        const T z0 = iv.speed_v[0] / n, z1 = iv.speed_v[1] / n;
+        const T r = params_.speed_noise_mps * params_.speed_noise_mps / n;
+        const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
+        if (z0 * z0 + z1 * z1 > vmax2) s_.vehicle_time_s = params_.vehicle_memory_s;
+        if (!s_.speed_locked) {
+            reset_velocity();
+            s_.P[idx(5, 5)] = s_.P[idx(6, 6)] = r;
+            s_.vel_mps[0] = z0;
+            s_.vel_mps[1] = z1;
+            dx[5] = dx[6] = T(0);
+            s_.vel_var_m2s2 = T(0);
+            s_.speed_locked = true;
+            s_.speed_age_s = s_.speed_reject_s = T(0);
+            return;
+        }
+        const T* P = s_.P;
+        const T n0 = z0 - s_.vel_mps[0] - dx[5];
+        const T n1 = z1 - s_.vel_mps[1] - dx[6];
+        const T s00 = P[idx(5, 5)] + r, s11 = P[idx(6, 6)] + r, s01 = P[idx(5, 6)];
+        const T nis = (s11 * n0 * n0 - T(2) * s01 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - s01 * s01);
+        if (nis > params_.gate_sigma * params_.gate_sigma) {
+            flags |= kFusionSpeedRejected;
+            s_.speed_reject_s += iv.time_s;
+            s_.speed_age_s += iv.time_s;
+            if (s_.speed_reject_s >= params_.reject_timeout_s) s_.speed_locked = false;
+            return;
+        }
+        s_.speed_age_s = s_.speed_reject_s = T(0);
+        scalar_update(5, n0, r, dx);
+        scalar_update(6, z1 - s_.vel_mps[1] - dx[6], r, dx);
+        s_.diag.velocity_sigma_mps = params_.speed_noise_mps;
+    }
+
     // The mean specific force of the interval in the Earth frame (vibration and noise average
     // out within the period) against the tilt: its horizontal direction is e plus the external
     // acceleration.
@@ -953,7 +1080,8 @@ private:
         T v_ext = s_.ext_var_g2 > floor2 ? s_.ext_var_g2 : floor2;
         if (m2 > v_ext) v_ext = m2;
         if (v_ext > params_.ext_acc_flag_g * params_.ext_acc_flag_g) flags |= kFusionExternalAcc;
-        T r_meas = r_white + v_ext * s_.ext_per_step;
+        // A vehicle's acceleration lasts (a speed-up, a curve); at a stop there is none.
+        T r_meas = r_white + v_ext * (s_.vehicle_time_s > T(0) && !rest ? s_.vehicle_per_step : s_.ext_per_step);
 
         // Gate on the normalised innovation squared, S = P_ee + r I.
         const T gate2 = params_.gate_sigma * params_.gate_sigma;
@@ -1040,7 +1168,10 @@ private:
             const T al = s_.alpha_rest;
             s_.rest_gyro_lp = s_.rest_gyro_lp + al * (gyr - s_.rest_gyro_lp);
             s_.rest_acc_lp = s_.rest_acc_lp + al * (a - s_.rest_acc_lp);
-            if (norm_squared(s_.rest_acc_lp - s_.rest_acc_first) > p.rest_acc_drift_g * p.rest_acc_drift_g) {
+            const T drift = s_.vehicle_time_s > T(0) && p.vehicle_rest_acc_drift_g < p.rest_acc_drift_g
+                                ? p.vehicle_rest_acc_drift_g
+                                : p.rest_acc_drift_g;
+            if (norm_squared(s_.rest_acc_lp - s_.rest_acc_first) > drift * drift) {
                 s_.rest_time_s = s_.rest_tilt_ok_s = T(0);  // the mean moves: start again from here
                 return false;
             }
@@ -1049,7 +1180,10 @@ private:
         const bool in_line = tilt_off2 < p.rest_tilt_rad * p.rest_tilt_rad + T(9) * tr_tilt;
         s_.rest_tilt_ok_s = in_line ? s_.rest_tilt_ok_s + dt : T(0);
         const T rate2 = norm_squared(s_.rest_gyro_lp - s_.bias_rads);
-        if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < p.rest_rate_rads * p.rest_rate_rads + T(9) * tr_bias))
+        const T rate_max = s_.vehicle_time_s > T(0) && p.vehicle_rest_rate_rads < p.rest_rate_rads
+                               ? p.vehicle_rest_rate_rads
+                               : p.rest_rate_rads;
+        if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < rate_max * rate_max + T(9) * tr_bias))
             return false;
         if (s_.rest_tilt_ok_s >= p.rest_min_duration_s) return true;
         // Still for long, and the rate surely near zero: the accelerometer is right (above).
@@ -1106,6 +1240,7 @@ private:
     }
 
     Params params_{};
+    Vec3<T> speed_axis_{T(1), T(0), T(0)};  // params_.speed_axis_*, normalised
     Calibration calibration_{};
     bool calibrated_ = false;  // set_calibration() was called (the default is the identity)
     TemperatureModel temperature_model_{};

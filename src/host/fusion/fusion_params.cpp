@@ -45,7 +45,18 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
     X("velocity_time_constant_s", "s", velocity_time_constant_s, 1.0, "averaging time of the velocity estimate")    \
     X("motion_frequency_hz", "Hz", motion_frequency_hz, 1.0, "dominant frequency of the motion (velocity from acceleration)") \
     X("velocity_max_mps", "m/s", velocity_max_mps, 1.0, "velocity spread beyond which the prior is dropped")          \
+    X("vehicle_detect_s", "s", vehicle_detect_s, 1.0, "a velocity beyond velocity_max this long is a vehicle")       \
+    X("vehicle_memory_s", "s", vehicle_memory_s, 1.0, "a platform seen to be a vehicle stays one this long")         \
+    X("vehicle_acc_correlation_time_s", "s", vehicle_acc_correlation_time_s, 1.0,                                     \
+      "correlation time of a vehicle's external acceleration")                                                        \
+    X("vehicle_rest_rate_dps", "deg/s", vehicle_rest_rate_rads, kDeg, "rest in a vehicle: largest mean rate")         \
+    X("vehicle_rest_acc_drift_g", "g", vehicle_rest_acc_drift_g, 1.0, "rest in a vehicle: largest travel of the accelerometer mean") \
     X("rest_velocity_sigma_mps", "m/s", rest_velocity_sigma_mps, 1.0, "velocity at rest, 1 sigma")                  \
+    X("speed_axis_x", "1", speed_axis_x, 1.0, "vehicle axis of the speed input, sensor frame, x component")            \
+    X("speed_axis_y", "1", speed_axis_y, 1.0, "... y component")                                                     \
+    X("speed_axis_z", "1", speed_axis_z, 1.0, "... z component")                                                     \
+    X("speed_noise_mps", "m/s", speed_noise_mps, 1.0, "speed input noise, 1 sigma per reading")                       \
+    X("speed_timeout_s", "s", speed_timeout_s, 1.0, "without an accepted speed this long the aiding stops")          \
     X("rest_min_duration_s", "s", rest_min_duration_s, 1.0, "steady time before rest counts")                        \
     X("rest_filter_time_constant_s", "s", rest_filter_time_constant_s, 1.0, "time constant of the rest detector's means")         \
     X("rest_gyro_deviation_dps", "deg/s", rest_gyro_deviation_rads, kDeg, "rest: largest distance of a sample's rate from the bias") \
