@@ -17,8 +17,9 @@ namespace {
 constexpr const char* kFuseFooter = R"(Input
   A CSV file with a header row; column names end in their unit:
     acceleration _g _mg _mps2, angular rate _rads _dps _mdps, time _s _ms _us, temperature _degc.
-  Read by default: time_*, acc_x_* acc_y_* acc_z_*, gyr_x_* gyr_y_* gyr_z_*, temp_degc (optional);
-  other columns are ignored (a BROAD trial file is read as it is). The time step comes from the
+  Read by default: time_*, acc_x_* acc_y_* acc_z_*, gyr_x_* gyr_y_* gyr_z_*, temp_degc (optional),
+  speed_mps (optional: a vehicle's forward speed along --speed-axis, at any rate; empty fields
+  are rows without a speed); other columns are ignored (a BROAD trial file is read as it is). The time step comes from the
   time column; without one, give --odr. A row with an empty, nan or inf field is flagged and
   skipped (the estimate is held).
 
@@ -32,7 +33,8 @@ Output, one row per input row
   err_deg             predicted RMS tilt error (1 sigma of the tilt angle)
   flags               sum of: 1 invalid input (skipped), 2 accelerometer saturated,
                       4 gyro over-range, 8 rest, 16 external acceleration, 32 accelerometer
-                      update rejected, 64 (re)initialised, 128 time gap, 256 no estimate yet
+                      update rejected, 64 (re)initialised, 128 time gap, 256 no estimate yet,
+                      512 speed reading rejected (slip)
   Values have 7 significant digits; rows with flag 256 have empty estimate fields.
   With -o the output goes to a temporary file renamed when complete.
 
@@ -81,6 +83,18 @@ void register_fuse(CLI::App& app) {
                   "compute in single precision, as the embedded build does (online only)");
     cmd->add_flag("-v,--verbose", *verbose, "print a summary line on standard error");
     add_column_options(*cmd, opts->columns, true);
+    cmd->add_option_function<std::string>(
+           "--speed-col", [opts](const std::string& name) { opts->columns.speed.names = {name}; },
+           "forward-speed column for speed aiding, m/s unless --speed-unit (default: speed_mps when present; "
+           "an empty field: no speed in that row)")
+        ->type_name("NAME")
+        ->group("Columns");
+    cmd->add_option("--speed-unit", opts->columns.speed.unit, "unit of the speed column (mps, kmh)")
+        ->type_name("UNIT")
+        ->group("Columns");
+    cmd->add_option("--speed-axis", opts->speed_axis,
+                    "sensor axis the vehicle moves along, for the speed column: +x (default), -x, +y, -y, +z, -z")
+        ->type_name("AXIS");
 
     cmd->callback([opts, verbose, print_params, cal_file, tempco_file] {
         if (*print_params) {

@@ -36,6 +36,9 @@ constexpr const char* kSimulateFooter = R"(Output, one row per sample at t = k /
   true_lin_x_g..              the true non-gravity specific force: external, centripetal and
                               vibration acceleration (sensor frame); acc truth = up + lin
   true_temp_degc              the die temperature
+  speed_mps, true_speed_mps   profiles with a vehicle: the forward speed as a speed sensor reads
+                              it (--speed-noise, --speed-rate, --speed-dropout, --speed-slip; empty
+                              between readings) and the true one, m/s
   moving                      1 when rotating or accelerated, 0 at rest
   The truth is at the sample instant; the readings pass the part's anti-alias low-pass, so
   they lag it by the filter's delay.
@@ -97,6 +100,31 @@ void print_list() {
     for (const host::sim::ProfileInfo& p : host::sim::profile_catalog()) fmt::print("  {:20} {}\n", p.name, p.summary);
 }
 
+// "START:DURATION[:FACTOR],..." (seconds): the speed sensor's dropout or slip windows.
+std::vector<host::sim::SpeedWindow> speed_windows(const char* flag, const std::string& text, bool factor) {
+    std::vector<host::sim::SpeedWindow> windows;
+    std::string rest = text;
+    const std::string form = factor ? "START:DURATION:FACTOR" : "START:DURATION";
+    while (!rest.empty()) {
+        const std::size_t comma = rest.find(',');
+        const std::string item = rest.substr(0, comma);
+        rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+        std::vector<double> v;
+        std::string part = item;
+        for (;;) {
+            const std::size_t colon = part.find(':');
+            v.push_back(flag_number(flag, part.substr(0, colon)));
+            if (colon == std::string::npos) break;
+            part = part.substr(colon + 1);
+        }
+        if (v.size() != (factor ? 3u : 2u) || !(v[1] > 0))
+            throw host::UsageError(std::string(flag) + ": expected " + form + ",... with a positive duration, got '" +
+                                   item + "'");
+        windows.push_back({v[0], v[1], factor ? v[2] : 1.0});
+    }
+    return windows;
+}
+
 void apply(SimulateFlags& f) {
     host::sim::SimulateOptions& o = f.options;
     host::sim::ProfileParams& p = o.params;
@@ -151,6 +179,10 @@ void apply(SimulateFlags& f) {
     if (has("--vib-axes")) p.vib_axes = f.values.at("--vib-axes");
     val("--max-speed", p.max_speed_mps);
     val("--max-accel", p.max_accel_mps2);
+    val("--speed-noise", o.speed.noise_mps);
+    val("--speed-rate", o.speed.rate_hz);
+    if (has("--speed-dropout")) o.speed.dropouts = speed_windows("--speed-dropout", f.values.at("--speed-dropout"), false);
+    if (has("--speed-slip")) o.speed.slips = speed_windows("--speed-slip", f.values.at("--speed-slip"), true);
     val("--temp", p.temp_degc);
     opt("--temp-from", p.temp_from_degc);
     opt("--temp-to", p.temp_to_degc);
@@ -215,6 +247,10 @@ void register_simulate(CLI::App& app) {
         {"--vib-axes", "AXES", "sensor axes that vibrate, e.g. z or xy [xyz]"},
         {"--max-speed", "MPS", "vehicle: top speed, m/s [25]"},
         {"--max-accel", "MPS2", "vehicle: largest forward/lateral acceleration, m/s^2 [3]"},
+        {"--speed-noise", "MPS", "vehicle: noise of the speed_mps column, 1 sigma per reading, m/s [0.1]"},
+        {"--speed-rate", "HZ", "vehicle: speed readings per second, at most the ODR [20]"},
+        {"--speed-dropout", "T:D,...", "vehicle: no speed reading from T for D seconds (windows, comma-separated)"},
+        {"--speed-slip", "T:D:F,...", "vehicle: wheel slip, the speed reading times F from T for D seconds"},
         {"--temp", "DEGC", "constant temperature; temp_cycle's middle [25]"},
         {"--temp-from", "DEGC", "temperature programme start [-40]"},
         {"--temp-to", "DEGC", "temperature programme end [85]"},

@@ -35,6 +35,7 @@ double value_of(const SensorRow& row, Channel c) {
         case Channel::kGyrY: return row.gyr_rads.y * kDegPerRad;
         case Channel::kGyrZ: return row.gyr_rads.z * kDegPerRad;
         case Channel::kTemp: return row.temp_degc;
+        case Channel::kSpeed: return row.speed_mps;
         case Channel::kTime: return row.time_s;
     }
     return row.time_s;

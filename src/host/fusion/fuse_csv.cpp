@@ -63,6 +63,7 @@ FusionSample<T> sample_of(const SensorRow& r) {
     s.acc_g = {static_cast<T>(r.acc_g.x), static_cast<T>(r.acc_g.y), static_cast<T>(r.acc_g.z)};
     s.gyr_rads = {static_cast<T>(r.gyr_rads.x), static_cast<T>(r.gyr_rads.y), static_cast<T>(r.gyr_rads.z)};
     s.temp_degc = static_cast<T>(r.temp_degc);
+    s.speed_mps = static_cast<T>(r.speed_mps);
     return s;
 }
 
@@ -192,6 +193,16 @@ FusionParams fuse_params(const FuseCsvOptions& o) {
     if (!o.params_path.empty()) p = load_fusion_params(o.params_path, p);
     for (const std::string& s : o.set) set_fusion_param(p, s);
     if (o.odr_hz > 0) p.sample_rate_hz = o.odr_hz;
+    if (!o.speed_axis.empty()) {
+        const std::string& a = o.speed_axis;
+        const bool signed_axis = a.size() == 2 && (a[0] == '+' || a[0] == '-');
+        const char c = signed_axis ? a[1] : (a.size() == 1 ? a[0] : '?');
+        if (c < 'x' || c > 'z') throw UsageError("--speed-axis: expected one of +x, -x, +y, -y, +z, -z, got '" + a + "'");
+        const double sign = signed_axis && a[0] == '-' ? -1.0 : 1.0;
+        p.speed_axis_x = c == 'x' ? sign : 0.0;
+        p.speed_axis_y = c == 'y' ? sign : 0.0;
+        p.speed_axis_z = c == 'z' ? sign : 0.0;
+    }
     check_fusion_params(p);
     return p;
 }
@@ -207,6 +218,7 @@ FuseCsvSummary run_fuse_csv(const FuseCsvOptions& o) {
     SensorColumnsSpec spec = o.columns;
     spec.acc.need = Need::kRequired;
     spec.gyr.need = Need::kRequired;
+    if (spec.speed.need == Need::kUnused) spec.speed.need = Need::kOptional;  // speed_mps when present
     SensorCsvReader reader(o.input, spec);
     if (reader.columns().acc_axes() != 3)
         throw InputError(reader.name() + ": the dynamic inclinometer needs three accelerometer axes (no acc_z column)");

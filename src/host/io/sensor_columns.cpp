@@ -21,6 +21,7 @@ struct GroupDef {
 constexpr GroupDef kTimeDef{Quantity::kTime, "--time-col", "--time-unit", {"time", "", ""}, {Channel::kTime, Channel::kTime, Channel::kTime}, 1};
 constexpr GroupDef kAccDef{Quantity::kAcceleration, "--acc-cols", "--acc-unit", {"acc_x", "acc_y", "acc_z"}, {Channel::kAccX, Channel::kAccY, Channel::kAccZ}, 3};
 constexpr GroupDef kGyrDef{Quantity::kAngularRate, "--gyr-cols", "--gyr-unit", {"gyr_x", "gyr_y", "gyr_z"}, {Channel::kGyrX, Channel::kGyrY, Channel::kGyrZ}, 3};
+constexpr GroupDef kSpeedDef{Quantity::kSpeed, "--speed-col", "--speed-unit", {"speed", "", ""}, {Channel::kSpeed, Channel::kSpeed, Channel::kSpeed}, 1};
 constexpr GroupDef kTempDef{Quantity::kTemperature, "--temp-col", "--temp-unit", {"temp", "", ""}, {Channel::kTemp, Channel::kTemp, Channel::kTemp}, 1};
 
 std::string_view trim(std::string_view s) noexcept {
@@ -210,6 +211,7 @@ SensorColumnMap map_columns(const std::vector<std::string>& header, const Sensor
     bind_acc(b, spec.acc, spec.acc_axes);
     bind_group(b, spec.gyr, kGyrDef);
     bind_group(b, spec.temp, kTempDef);
+    bind_group(b, spec.speed, kSpeedDef);
     return b.map();
 }
 

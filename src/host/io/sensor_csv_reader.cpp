@@ -175,6 +175,7 @@ bool SensorCsvReader::next(SensorRow& row) {
     row.gyr_rads = {value[static_cast<int>(Channel::kGyrX)], value[static_cast<int>(Channel::kGyrY)],
                     value[static_cast<int>(Channel::kGyrZ)]};
     row.temp_degc = value[static_cast<int>(Channel::kTemp)];
+    row.speed_mps = value[static_cast<int>(Channel::kSpeed)];
     row.line = lines_.line_number();
     return true;
 }

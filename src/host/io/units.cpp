@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kDegPerRad = 57.295779513082320876798;
 
-constexpr std::array<Unit, 10> kUnits{{
+constexpr std::array<Unit, 12> kUnits{{
     {"g", Quantity::kAcceleration, 1.0},
     {"mg", Quantity::kAcceleration, 1000.0},
     {"mps2", Quantity::kAcceleration, kStandardGravity_mps2},
@@ -22,6 +22,8 @@ constexpr std::array<Unit, 10> kUnits{{
     {"ms", Quantity::kTime, 1000.0},
     {"us", Quantity::kTime, 1e6},
     {"degc", Quantity::kTemperature, 1.0},
+    {"mps", Quantity::kSpeed, 1.0},
+    {"kmh", Quantity::kSpeed, 3.6},
 }};
 
 }  // namespace
@@ -63,6 +65,7 @@ const char* quantity_name(Quantity q) noexcept {
         case Quantity::kAngularRate: return "angular rate";
         case Quantity::kTime: return "time";
         case Quantity::kTemperature: return "temperature";
+        case Quantity::kSpeed: return "speed";
     }
     return "?";
 }
@@ -73,6 +76,7 @@ const char* core_unit_name(Quantity q) noexcept {
         case Quantity::kAngularRate: return "rad/s";
         case Quantity::kTime: return "s";
         case Quantity::kTemperature: return "degC";
+        case Quantity::kSpeed: return "m/s";
     }
     return "?";
 }

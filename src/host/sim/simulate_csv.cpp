@@ -8,6 +8,7 @@
 #include "clino/host/io/csv_writer.hpp"
 #include "clino/host/io/output_file.hpp"
 #include "clino/host/io/row_pipe.hpp"
+#include "clino/host/sim/random.hpp"
 #include "clino/host/sim/sensor_lookup.hpp"
 #include "clino/host/sim/simulator.hpp"
 #include "clino/scalar_traits.hpp"
@@ -56,7 +57,42 @@ SensorSet resolve_sensors(const SimulateOptions& o) {
     return s;
 }
 
-std::vector<std::string> simulate_columns(const SensorSet& s) {
+namespace {
+
+// The speed reading of row k (NaN: none in this row): one per 1 / rate_hz, on the first row at
+// or after its instant.
+class SpeedSensor {
+public:
+    SpeedSensor(const SpeedSensorOptions& o, double odr_hz, std::uint64_t seed) : o_(o), odr_hz_(odr_hz), rng_(seed) {
+        if (!(o.noise_mps >= 0) || !std::isfinite(o.noise_mps)) throw UsageError("--speed-noise: must not be negative");
+        if (!(o.rate_hz > 0) || !(o.rate_hz <= odr_hz))
+            throw UsageError("--speed-rate: must be positive and at most the ODR");
+        for (const SpeedWindow& w : o.slips)
+            if (!(w.factor >= 0) || !std::isfinite(w.factor)) throw UsageError("--speed-slip: the factor must not be negative");
+    }
+    double read(long k, double t_s, double true_mps) {
+        const long j = static_cast<long>(std::floor(static_cast<double>(k) * o_.rate_hz / odr_hz_ + 1e-9));
+        if (j == last_) return std::nan("");
+        last_ = j;
+        const double noise = o_.noise_mps * rng_.normal();  // drawn for every reading: dropouts keep the stream
+        for (const SpeedWindow& w : o_.dropouts)
+            if (t_s >= w.start_s && t_s < w.start_s + w.duration_s) return std::nan("");
+        double v = true_mps;
+        for (const SpeedWindow& w : o_.slips)
+            if (t_s >= w.start_s && t_s < w.start_s + w.duration_s) v *= w.factor;
+        return v + noise;
+    }
+
+private:
+    SpeedSensorOptions o_;
+    double odr_hz_;
+    Rng rng_;
+    long last_ = -1;
+};
+
+}  // namespace
+
+std::vector<std::string> simulate_columns(const SensorSet& s, bool vehicle) {
     std::vector<std::string> c{"time_s", "acc_x_g"};
     if (s.acc.axes >= 2) c.emplace_back("acc_y_g");
     if (s.acc.axes == 3) c.emplace_back("acc_z_g");
@@ -66,7 +102,9 @@ std::vector<std::string> simulate_columns(const SensorSet& s) {
                        "true_up_y",      "true_up_z",      "true_theta_deg", "true_psi_deg",   "true_phi_deg",
                        "true_tilt_deg",  "true_pitch_deg", "true_roll_deg",  "true_plane_deg", "true_gyr_x_dps",
                        "true_gyr_y_dps", "true_gyr_z_dps", "true_lin_x_g",   "true_lin_y_g",   "true_lin_z_g",
-                       "true_temp_degc", "moving"});
+                       "true_temp_degc"});
+    if (vehicle) c.insert(c.end(), {"speed_mps", "true_speed_mps"});
+    c.emplace_back("moving");
     return c;
 }
 
@@ -75,6 +113,7 @@ SimulateSummary run_simulate(const SimulateOptions& o) {
     if (names_part_file(o.sensor)) refuse_overwriting_input(o.sensor, o.output);
     const SensorSet sensors = resolve_sensors(o);
     TrajectoryParts parts = make_profile(o.profile, o.params, derive_seed(o.seed, Stream::kProfile));
+    const bool vehicle = !parts.vehicle.empty();
     std::vector<std::string> warnings;
     {
         // The models extrapolate their linear and quadratic terms; say so when the programme
@@ -117,7 +156,8 @@ SimulateSummary run_simulate(const SimulateOptions& o) {
     summary.missing = sensors.missing;
     summary.notes = sensors.notes;
     summary.warnings = warnings;
-    summary.columns = simulate_columns(sensors);
+    summary.columns = simulate_columns(sensors, vehicle);
+    SpeedSensor speed(o.speed, sim.odr_hz(), derive_seed(o.seed, Stream::kSpeedSensor));
 
     OutputFile file(o.output);
     CsvWriter out(file);
@@ -126,7 +166,10 @@ SimulateSummary run_simulate(const SimulateOptions& o) {
         for (std::size_t r = 0; r < n; ++r) {
             const Row& row = rows[r];
             out.number(row.value[0], kTimeDigits);
-            for (int i = 1; i < row.count; ++i) out.number(row.value[i], kDigits);
+            for (int i = 1; i < row.count; ++i) {
+                if (std::isnan(row.value[i])) out.empty();  // a row without a speed reading
+                else out.number(row.value[i], kDigits);
+            }
             out.integer(row.moving ? 1u : 0u);
             out.end_row();
         }
@@ -168,6 +211,10 @@ SimulateSummary run_simulate(const SimulateOptions& o) {
         for (int i = 0; i < 3; ++i) v[n++] = tidy(t.rate_rads[i] * kDegPerRad);
         for (int i = 0; i < 3; ++i) v[n++] = tidy(t.nongravity_g[i]);
         v[n++] = t.temp_degc;
+        if (vehicle) {
+            v[n++] = speed.read(x.index, t.time_s, t.speed_mps);
+            v[n++] = tidy(t.speed_mps);
+        }
         row.count = n;
         row.moving = t.moving;
         pipe.push(row);

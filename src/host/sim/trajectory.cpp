@@ -199,6 +199,7 @@ TrueState Trajectory::at(double t) noexcept {
     if (!parts_.vehicle.empty()) {
         double v = 0, a = 0;
         parts_.vehicle.evaluate(t, v, a);
+        s.speed_mps = v;
         // Heading: the sensor x axis projected on the horizontal (y when x is near vertical).
         Vec3<double> h = rotate(s.q_earth_from_sensor, {1, 0, 0});
         h.z = 0;

@@ -24,6 +24,7 @@ struct FuseCsvOptions {
     GyroTemperatureModel<double> gyro_temperature{};  // loaded bias-vs-temperature model (valid = false: none)
     std::string save_gyro_temperature;    // write the model at the end of the run here (online only)
     double odr_hz = 0.0;                  // rate of a file without a time column, Hz
+    std::string speed_axis;               // "+x", "-y", ...: the vehicle axis of the speed column; empty: the parameters'
     bool single_precision = false;        // run DynamicInclinometer<float> (online only)
     std::function<void(const std::string&)> warn;  // one-line warnings; may be empty
 };

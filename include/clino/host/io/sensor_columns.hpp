@@ -14,8 +14,8 @@
 
 namespace clino::host {
 
-enum class Channel : std::uint8_t { kTime, kAccX, kAccY, kAccZ, kGyrX, kGyrY, kGyrZ, kTemp };
-inline constexpr int kChannelCount = 8;
+enum class Channel : std::uint8_t { kTime, kAccX, kAccY, kAccZ, kGyrX, kGyrY, kGyrZ, kTemp, kSpeed };
+inline constexpr int kChannelCount = 9;
 
 // kEach: every default column of the group that exists is read on its own, whatever the
 // others (a log of gyr_x alone, for the noise analysis); named columns are taken as given.
@@ -34,6 +34,7 @@ struct SensorColumnsSpec {
     ColumnGroupSpec acc{{}, {}, Need::kRequired};
     ColumnGroupSpec gyr{{}, {}, Need::kUnused};  // all three axes when needed
     ColumnGroupSpec temp{{}, {}, Need::kOptional};
+    ColumnGroupSpec speed{{}, {}, Need::kUnused};  // forward speed (speed aiding), speed_mps by default
     int acc_axes = 0;  // 2 or 3 forces the axis count; 0: 3 when a z column exists, else 2
 };
 

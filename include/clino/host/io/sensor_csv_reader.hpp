@@ -23,6 +23,7 @@ struct SensorRow {
     Vec3<double> acc_g{kNaN, kNaN, kNaN};
     Vec3<double> gyr_rads{kNaN, kNaN, kNaN};
     double temp_degc = kNaN;
+    double speed_mps = kNaN;  // forward speed; NaN: none in this row (a lower rate, a dropout)
     long line = 0;  // line number in the file, for messages
 };
 
@@ -51,7 +52,7 @@ private:
     std::vector<std::string> header_;
     SensorColumnMap map_{};
     std::vector<signed char> slot_;  // per field: the Channel it feeds, or -1
-    double divisor_[kChannelCount] = {1, 1, 1, 1, 1, 1, 1, 1};
+    double divisor_[kChannelCount] = {1, 1, 1, 1, 1, 1, 1, 1, 1};
 };
 
 }  // namespace clino::host

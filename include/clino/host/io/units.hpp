@@ -11,7 +11,7 @@
 
 namespace clino::host {
 
-enum class Quantity { kAcceleration, kAngularRate, kTime, kTemperature };
+enum class Quantity { kAcceleration, kAngularRate, kTime, kTemperature, kSpeed };
 
 struct Unit {
     std::string_view suffix;  // as in column names: "mg", "mps2", "dps", ...

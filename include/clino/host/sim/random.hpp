@@ -24,6 +24,7 @@ enum class Stream : std::uint64_t {
     kProfile = 4,
     kVibration = 5,
     kPartDraw = 6,
+    kSpeedSensor = 7,
 };
 std::uint64_t derive_seed(std::uint64_t seed, Stream stream) noexcept;
 

@@ -12,6 +12,20 @@
 
 namespace clino::host::sim {
 
+// The speed input a vehicle's odometer, wheel-speed sensor or GNSS gives (profiles with a
+// vehicle): the true forward speed times the slip factor plus white noise, at its own rate.
+struct SpeedWindow {
+    double start_s = 0.0;
+    double duration_s = 0.0;
+    double factor = 1.0;  // slips: the reading is the true speed times this
+};
+struct SpeedSensorOptions {
+    double noise_mps = 0.1;              // 1 sigma per reading
+    double rate_hz = 20.0;               // readings per second, at most the ODR
+    std::vector<SpeedWindow> dropouts;   // no reading within these windows
+    std::vector<SpeedWindow> slips;      // wheel slip: the reading scaled by factor
+};
+
 struct SimulateOptions {
     std::string sensor = "ideal";
     std::string profile = "static";
@@ -24,6 +38,7 @@ struct SimulateOptions {
     double life_fraction = 0.0;            // share of the lifetime drifts applied
     std::uint64_t seed = 1;
     int oversampling = 0;                  // 0: automatic
+    SpeedSensorOptions speed{};            // the speed columns of a vehicle profile
     std::string output = "-";              // path or "-" (standard output)
 };
 
@@ -42,7 +57,7 @@ struct SimulateSummary {
 SensorSet resolve_sensors(const SimulateOptions& options);
 
 // The column names for a part, in output order.
-std::vector<std::string> simulate_columns(const SensorSet& sensors);
+std::vector<std::string> simulate_columns(const SensorSet& sensors, bool vehicle = false);
 
 // The most rows one run writes (duration x ODR): a guard against a mistyped --duration or --odr.
 inline constexpr double kMaxSimulatedRows = 1e9;

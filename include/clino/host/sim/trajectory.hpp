@@ -23,6 +23,7 @@ struct TrueState {
     Vec3<double> rate_rads{};           // angular rate, sensor frame, rad/s
     Vec3<double> nongravity_g{};        // specific force minus up: external, centripetal, vibration (sensor frame, g)
     double temp_degc = 25.0;            // die temperature
+    double speed_mps = 0.0;             // vehicle: forward speed along the heading (0 without a vehicle)
     bool moving = false;                // rotating or accelerated: a non-zero rate or non-gravity force, or vibration on
 
     // What a perfect accelerometer reads (g).
