@@ -200,8 +200,8 @@ struct DynamicInclinometerParams {
     T speed_axis_y = T(0);
     T speed_axis_z = T(0);
     T speed_noise_mps = T(0.1);   // 1 sigma of one speed reading, m/s. Default 0.1, range (0, 100]
-    // Without an accepted speed for this long the velocity is free again (the unaided model),
-    // and the next speed re-starts the aiding. s, default 1, range (0, inf).
+    // Without a speed reading for this long (a dropout) the velocity is free again (the unaided
+    // model), and the next reading re-starts the aiding. s, default 1, range (0, inf).
     T speed_timeout_s = T(1);
 
     // ---- rest detection ----
@@ -346,7 +346,7 @@ struct DynamicInclinometerState {
     T vehicle_time_s = T(0);  // > 0: a vehicle was seen within vehicle_memory_s (time left)
     T vehicle_evidence_s = T(0);  // how long the velocity has been beyond velocity_max_mps
     T speed_mps = T(0);       // last speed reading (the centripetal compensation)
-    T speed_age_s = T(0);     // time since the last accepted speed
+    T speed_age_s = T(0);     // time since the last speed reading
     T speed_reject_s = T(0);  // consecutive rejected speed readings
     bool speed_locked = false;  // the velocity follows the speed readings (speed aiding on)
     T reject_time_s = T(0);   // consecutive rejected accelerometer updates
@@ -1039,7 +1039,7 @@ private:
         if (nis > params_.gate_sigma * params_.gate_sigma) {
             flags |= kFusionSpeedRejected;
             s_.speed_reject_s += iv.time_s;
-            s_.speed_age_s += iv.time_s;
+            s_.speed_age_s = T(0);
             if (s_.speed_reject_s >= params_.reject_timeout_s) s_.speed_locked = false;
             return;
         }
@@ -1082,6 +1082,10 @@ private:
         if (v_ext > params_.ext_acc_flag_g * params_.ext_acc_flag_g) flags |= kFusionExternalAcc;
         // A vehicle's acceleration lasts (a speed-up, a curve); at a stop there is none.
         T r_meas = r_white + v_ext * (s_.vehicle_time_s > T(0) && !rest ? s_.vehicle_per_step : s_.ext_per_step);
+        if (s_.speed_locked) {  // the centripetal compensation carries the speed's noise
+            const T k = params_.speed_noise_mps / kGravity_mps2<T>;
+            r_meas += k * k * norm_squared(s_.rate_rads);
+        }
 
         // Gate on the normalised innovation squared, S = P_ee + r I.
         const T gate2 = params_.gate_sigma * params_.gate_sigma;
