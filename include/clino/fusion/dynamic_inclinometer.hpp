@@ -17,7 +17,8 @@
 //                    coloured (correlation time), gated
 //     velocity       the pseudo-measurement v = 0: hand-held motion goes nowhere, so a tilt
 //                    error shows as a drifting integral of the accelerometer; a vehicle's
-//                    velocity violates it and is cut loose from the tilt by the gate
+//                    velocity violates it and is cut loose from the tilt by the gate; with a
+//                    forward speed (odometer, GNSS) the velocity is measured instead
 //     rest           gyro and accelerometer steady: mean rate = b (zero-rate update), v = 0
 //   temperature    the bias follows a calibrated and/or learned slope as the die warms
 // The heading is integrated but never corrected (a tilt sensor cannot observe it); it is not in
@@ -193,16 +194,13 @@ struct DynamicInclinometerParams {
     T vehicle_rest_acc_drift_g = T(0.005);               // g, default 0.005, range (0, inf)
 
     // ---- speed aiding (FusionSample::speed_mps: odometer, wheel speed, GNSS) ----
-    // The vehicle moves along this sensor-frame axis (normalised; it need not be a unit
-    // vector): its velocity is speed * axis, so its acceleration is d(speed)/dt * axis plus the
-    // centripetal rate x (speed * axis). Default +x.
+    // The vehicle moves along this sensor-frame axis (configure() normalises it): its velocity is
+    // speed * axis, so its acceleration is d(speed)/dt * axis plus the centripetal
+    // rate x velocity. Default +x.
     T speed_axis_x = T(1);
     T speed_axis_y = T(0);
     T speed_axis_z = T(0);
     T speed_noise_mps = T(0.1);   // 1 sigma of one speed reading, m/s. Default 0.1, range (0, 100]
-    // Without a speed reading for this long (a dropout) the velocity is free again (the unaided
-    // model), and the next reading re-starts the aiding. s, default 1, range (0, inf).
-    T speed_timeout_s = T(1);
 
     // ---- rest detection ----
     // Rest: for at least rest_min_duration_s every sample is quiet: the rate within
@@ -301,7 +299,7 @@ struct FusionInterval {
     Vec3<T> gyr_rest{};       // sum of the raw rates of the samples at rest
     T rest_time_s = T(0);
     int rest_samples = 0;
-    T speed_v[2] = {T(0), T(0)};  // sum of the velocities the speed readings say, carried to the step's end
+    T speed_v[2] = {T(0), T(0)};  // sum of the speed readings' velocities minus the integrated ones
     int speed_samples = 0;
 };
 
@@ -345,9 +343,7 @@ struct DynamicInclinometerState {
     T vel_var_m2s2 = T(0);    // velocity variance estimate per axis
     T vehicle_time_s = T(0);  // > 0: a vehicle was seen within vehicle_memory_s (time left)
     T vehicle_evidence_s = T(0);  // how long the velocity has been beyond velocity_max_mps
-    T speed_mps = T(0);       // last speed reading (the centripetal compensation)
-    T speed_age_s = T(0);     // time since the last speed reading
-    T speed_reject_s = T(0);  // consecutive rejected speed readings
+    T speed_reject_s = T(0);  // time since the last accepted speed reading (rejections, dropouts)
     bool speed_locked = false;  // the velocity follows the speed readings (speed aiding on)
     T reject_time_s = T(0);   // consecutive rejected accelerometer updates
     T rest_reject_time_s = T(0);  // consecutive rejected zero-rate updates
@@ -415,7 +411,9 @@ public:
         params_ = p;
         const T inv = T(1) / std::sqrt(p.speed_axis_x * p.speed_axis_x + p.speed_axis_y * p.speed_axis_y +
                                        p.speed_axis_z * p.speed_axis_z);
-        speed_axis_ = {inv * p.speed_axis_x, inv * p.speed_axis_y, inv * p.speed_axis_z};
+        params_.speed_axis_x *= inv;
+        params_.speed_axis_y *= inv;
+        params_.speed_axis_z *= inv;
         reset();
         return FusionConfigError::kNone;
     }
@@ -432,7 +430,6 @@ public:
                               p.vehicle_detect_s,
                               p.vehicle_rest_rate_rads,           p.vehicle_rest_acc_drift_g,
                               p.speed_noise_mps,
-                              p.speed_timeout_s,
                               p.rest_min_duration_s,              p.tilt_reset_still_s,
                               p.rest_filter_time_constant_s,      p.temp_time_constant_s,
                               p.tempco_memory_s,                  p.tempco_sample_interval_s,
@@ -578,18 +575,14 @@ public:
         s_.acc_g = a;
         FusionInterval<T>& iv = s_.interval;
 
-        // ---- speed: the velocity it says, s (R u)_xy, carried to the end of the step ----
-        if (iv.speed_samples > 0) {
-            const T gdt = kGravity_mps2<T> * dt * static_cast<T>(iv.speed_samples);
-            iv.speed_v[0] += gdt * f.x;
-            iv.speed_v[1] += gdt * f.y;
-        }
+        // ---- speed: the velocity it says, s (R u)_xy, minus the integrated one (the innovation:
+        // the velocity integrates the same specific force until the step's end) ----
         if (std::fabs(in.speed_mps) < T(1000)) {  // false for NaN
-            const Vec3<T> ue = R * speed_axis_;
-            iv.speed_v[0] += in.speed_mps * ue.x;
-            iv.speed_v[1] += in.speed_mps * ue.y;
+            const Params& p = params_;
+            for (int r = 0; r < 2; ++r)
+                iv.speed_v[r] += in.speed_mps * (R.m[r][0] * p.speed_axis_x + R.m[r][1] * p.speed_axis_y +
+                                                 R.m[r][2] * p.speed_axis_z) - s_.vel_mps[r];
             ++iv.speed_samples;
-            s_.speed_mps = in.speed_mps;
         }
 
         // ---- the error transition of this sample, accumulated ----
@@ -630,8 +623,14 @@ public:
             tilt_off2 = inv * inv * (f.x * f.x + f.y * f.y);
             const T m = n2 * inv - T(1);  // |a| - 1 g
             const T m2 = m * m;
-            // Aided, the centripetal acceleration w x (s u) of the vehicle is no external one.
-            iv.f = iv.f + (s_.speed_locked ? R * (a - (s_.speed_mps / kGravity_mps2<T>) * cross(w, speed_axis_)) : f);
+            iv.f = iv.f + f;
+            if (s_.speed_locked) {
+                // Aided, the centripetal acceleration of the vehicle, (R w) x v with the measured
+                // horizontal velocity, is no external one.
+                const T wz = (R.m[2][0] * w.x + R.m[2][1] * w.y + R.m[2][2] * w.z) / kGravity_mps2<T>;
+                iv.f.x += wz * s_.vel_mps[1];
+                iv.f.y -= wz * s_.vel_mps[0];
+            }
             iv.acc_time_s += dt;
             ++iv.acc_samples;
             if (m2 > params_.ext_acc_flag_g * params_.ext_acc_flag_g) flags |= kFusionExternalAcc;
@@ -825,7 +824,12 @@ private:
         if (std::fabs(iv.time_s - s_.step_dt_s) > s_.step_dt_s * T(1.0 / 256.0)) update_step_coefficients(iv.time_s);
         predict_covariance(iv);
         for (int i = 2; i < 5; ++i) add_bias_variance(i, s_.q_bias);
-        if (s_.vehicle_time_s > T(0)) s_.vehicle_time_s -= iv.time_s;
+        // A velocity beyond any hand's for vehicle_detect_s: a vehicle, for vehicle_memory_s.
+        const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
+        const bool fast = s_.vel_mps[0] * s_.vel_mps[0] + s_.vel_mps[1] * s_.vel_mps[1] > vmax2;
+        s_.vehicle_evidence_s = fast ? s_.vehicle_evidence_s + iv.time_s : T(0);
+        if (s_.vehicle_evidence_s >= params_.vehicle_detect_s) s_.vehicle_time_s = params_.vehicle_memory_s;
+        else if (s_.vehicle_time_s > T(0)) s_.vehicle_time_s -= iv.time_s;
         if (step != nullptr) {
             step->recorded = true;
             step->chained = true;
@@ -895,8 +899,7 @@ private:
         } else if (!s_.speed_locked && iv.speed_samples == 0) {
             update_velocity(dx, flags);
         }
-        if (iv.speed_samples > 0) update_speed(dx, flags);
-        else if (s_.speed_locked && (s_.speed_age_s += iv.time_s) > params_.speed_timeout_s) s_.speed_locked = false;
+        if (s_.speed_locked || iv.speed_samples > 0) update_speed(dx, flags);
         if (iv.acc_samples > 0) update_accelerometer(dx, rest, flags);
 
         // ---- inject the error estimate into the nominal state ----
@@ -954,18 +957,14 @@ private:
         const T* P = s_.P;
         const T n0 = -s_.vel_mps[0] - dx[5];
         const T n1 = -s_.vel_mps[1] - dx[6];
-        const T p55 = P[idx(5, 5)], p66 = P[idx(6, 6)], p56 = P[idx(5, 6)];
+        const T p55 = P[idx(5, 5)], p66 = P[idx(6, 6)];
         // The spread of the true velocity: what the innovation holds beyond P, at least the
         // floor, and at least what the external acceleration implies at the motion frequency.
         const T inst = T(0.5) * (n0 * n0 + n1 * n1 - p55 - p66);
         s_.vel_var_m2s2 += s_.alpha_vel * (inst - s_.vel_var_m2s2);
         const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
-        const bool fast = s_.vel_mps[0] * s_.vel_mps[0] + s_.vel_mps[1] * s_.vel_mps[1] > vmax2;
-        s_.vehicle_evidence_s = fast ? s_.vehicle_evidence_s + s_.interval.time_s : T(0);
-        if (s_.vehicle_evidence_s >= params_.vehicle_detect_s) s_.vehicle_time_s = params_.vehicle_memory_s;
         if (s_.vehicle_time_s > T(0)) {  // a vehicle's velocity is not bounded: no prior
             reset_velocity();
-            s_.diag.velocity_sigma_mps = std::numeric_limits<T>::infinity();
             return;
         }
         if (s_.vel_var_m2s2 > vmax2) {
@@ -979,16 +978,24 @@ private:
         const T from_acc = k * k * s_.ext_var_g2;
         if (from_acc > var) var = from_acc;
         s_.diag.velocity_sigma_mps = std::sqrt(var);
-        const T r = var * s_.vel_per_step;
-        const T s00 = p55 + r, s11 = p66 + r;
-        const T nis = (s11 * n0 * n0 - T(2) * p56 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - p56 * p56);
-        if (nis > params_.gate_sigma * params_.gate_sigma) {
+        if (!fuse_velocity(T(0), T(0), var * s_.vel_per_step, dx)) {
             reset_velocity();
             flags |= kFusionExternalAcc;
-            return;
         }
+    }
+
+    // The velocity measured as (z0, z1), variance r per axis; false, and nothing done, beyond
+    // the gate.
+    bool fuse_velocity(T z0, T z1, T r, T (&dx)[kFusionStates]) noexcept {
+        const T* P = s_.P;
+        const T n0 = z0 - s_.vel_mps[0] - dx[5];
+        const T n1 = z1 - s_.vel_mps[1] - dx[6];
+        const T s00 = P[idx(5, 5)] + r, s11 = P[idx(6, 6)] + r, s01 = P[idx(5, 6)];
+        const T nis = (s11 * n0 * n0 - T(2) * s01 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - s01 * s01);
+        if (nis > params_.gate_sigma * params_.gate_sigma) return false;
         scalar_update(5, n0, r, dx);
-        scalar_update(6, -s_.vel_mps[1] - dx[6], r, dx);
+        scalar_update(6, z1 - s_.vel_mps[1] - dx[6], r, dx);
+        return true;
     }
 
     // The velocity no longer says anything about tilt or bias: drop its correlations and make it
@@ -1010,43 +1017,28 @@ private:
     // velocity. A tilt error makes that velocity drift at g e: the speed removes the vehicle's
     // longitudinal acceleration in integrated form (a differentiated 0.1 m/s at 20 Hz would be
     // 3 m/s^2 of noise), and its cross part (zero: a vehicle does not slide) the lateral one. A
-    // reading beyond the gate (wheel slip, a wrong reading) is rejected and flagged; rejections
-    // for reject_timeout_s, or no velocity tied to the speed yet, restart the velocity from the
-    // speed without touching the tilt.
+    // reading beyond the gate (wheel slip, a wrong reading) is rejected and flagged. No accepted
+    // reading for reject_timeout_s (rejections, a dropout) ends the aiding; the next reading
+    // restarts the velocity from the speed without touching the tilt.
     void update_speed(T (&dx)[kFusionStates], std::uint16_t& flags) noexcept {
         FusionInterval<T>& iv = s_.interval;
+        s_.speed_reject_s += iv.time_s;
+        if (s_.speed_reject_s >= params_.reject_timeout_s) s_.speed_locked = false;
+        if (iv.speed_samples == 0) return;
         const T n = static_cast<T>(iv.speed_samples);
-        const T z0 = iv.speed_v[0] / n, z1 = iv.speed_v[1] / n;
+        const T z0 = iv.speed_v[0] / n + s_.vel_mps[0], z1 = iv.speed_v[1] / n + s_.vel_mps[1];
         const T r = params_.speed_noise_mps * params_.speed_noise_mps / n;
-        const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
-        if (z0 * z0 + z1 * z1 > vmax2) s_.vehicle_time_s = params_.vehicle_memory_s;
-        if (!s_.speed_locked) {
+        if (!s_.speed_locked) {  // the velocity starts from the speed: no tilt information yet
             reset_velocity();
-            s_.P[idx(5, 5)] = s_.P[idx(6, 6)] = r;
-            s_.vel_mps[0] = z0;
-            s_.vel_mps[1] = z1;
-            dx[5] = dx[6] = T(0);
-            s_.vel_var_m2s2 = T(0);
+            s_.P[idx(5, 5)] = s_.P[idx(6, 6)] = T(1e4);  // (100 m/s)^2: any road speed
             s_.speed_locked = true;
-            s_.speed_age_s = s_.speed_reject_s = T(0);
-            return;
+            s_.speed_reject_s = T(0);
         }
-        const T* P = s_.P;
-        const T n0 = z0 - s_.vel_mps[0] - dx[5];
-        const T n1 = z1 - s_.vel_mps[1] - dx[6];
-        const T s00 = P[idx(5, 5)] + r, s11 = P[idx(6, 6)] + r, s01 = P[idx(5, 6)];
-        const T nis = (s11 * n0 * n0 - T(2) * s01 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - s01 * s01);
-        if (nis > params_.gate_sigma * params_.gate_sigma) {
+        if (!fuse_velocity(z0, z1, r, dx)) {
             flags |= kFusionSpeedRejected;
-            s_.speed_reject_s += iv.time_s;
-            s_.speed_age_s = T(0);
-            if (s_.speed_reject_s >= params_.reject_timeout_s) s_.speed_locked = false;
             return;
         }
-        s_.speed_age_s = s_.speed_reject_s = T(0);
-        scalar_update(5, n0, r, dx);
-        scalar_update(6, z1 - s_.vel_mps[1] - dx[6], r, dx);
-        s_.diag.velocity_sigma_mps = params_.speed_noise_mps;
+        s_.speed_reject_s = T(0);
     }
 
     // The mean specific force of the interval in the Earth frame (vibration and noise average
@@ -1082,10 +1074,6 @@ private:
         if (v_ext > params_.ext_acc_flag_g * params_.ext_acc_flag_g) flags |= kFusionExternalAcc;
         // A vehicle's acceleration lasts (a speed-up, a curve); at a stop there is none.
         T r_meas = r_white + v_ext * (s_.vehicle_time_s > T(0) && !rest ? s_.vehicle_per_step : s_.ext_per_step);
-        if (s_.speed_locked) {  // the centripetal compensation carries the speed's noise
-            const T k = params_.speed_noise_mps / kGravity_mps2<T>;
-            r_meas += k * k * norm_squared(s_.rate_rads);
-        }
 
         // Gate on the normalised innovation squared, S = P_ee + r I.
         const T gate2 = params_.gate_sigma * params_.gate_sigma;
@@ -1172,9 +1160,7 @@ private:
             const T al = s_.alpha_rest;
             s_.rest_gyro_lp = s_.rest_gyro_lp + al * (gyr - s_.rest_gyro_lp);
             s_.rest_acc_lp = s_.rest_acc_lp + al * (a - s_.rest_acc_lp);
-            const T drift = s_.vehicle_time_s > T(0) && p.vehicle_rest_acc_drift_g < p.rest_acc_drift_g
-                                ? p.vehicle_rest_acc_drift_g
-                                : p.rest_acc_drift_g;
+            const T drift = s_.vehicle_time_s > T(0) ? p.vehicle_rest_acc_drift_g : p.rest_acc_drift_g;
             if (norm_squared(s_.rest_acc_lp - s_.rest_acc_first) > drift * drift) {
                 s_.rest_time_s = s_.rest_tilt_ok_s = T(0);  // the mean moves: start again from here
                 return false;
@@ -1184,9 +1170,7 @@ private:
         const bool in_line = tilt_off2 < p.rest_tilt_rad * p.rest_tilt_rad + T(9) * tr_tilt;
         s_.rest_tilt_ok_s = in_line ? s_.rest_tilt_ok_s + dt : T(0);
         const T rate2 = norm_squared(s_.rest_gyro_lp - s_.bias_rads);
-        const T rate_max = s_.vehicle_time_s > T(0) && p.vehicle_rest_rate_rads < p.rest_rate_rads
-                               ? p.vehicle_rest_rate_rads
-                               : p.rest_rate_rads;
+        const T rate_max = s_.vehicle_time_s > T(0) ? p.vehicle_rest_rate_rads : p.rest_rate_rads;
         if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < rate_max * rate_max + T(9) * tr_bias))
             return false;
         if (s_.rest_tilt_ok_s >= p.rest_min_duration_s) return true;
@@ -1244,7 +1228,6 @@ private:
     }
 
     Params params_{};
-    Vec3<T> speed_axis_{T(1), T(0), T(0)};  // params_.speed_axis_*, normalised
     Calibration calibration_{};
     bool calibrated_ = false;  // set_calibration() was called (the default is the identity)
     TemperatureModel temperature_model_{};

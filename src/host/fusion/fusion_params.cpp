@@ -56,7 +56,6 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
     X("speed_axis_y", "1", speed_axis_y, 1.0, "... y component")                                                     \
     X("speed_axis_z", "1", speed_axis_z, 1.0, "... z component")                                                     \
     X("speed_noise_mps", "m/s", speed_noise_mps, 1.0, "speed input noise, 1 sigma per reading")                       \
-    X("speed_timeout_s", "s", speed_timeout_s, 1.0, "without a speed reading this long the aiding stops")          \
     X("rest_min_duration_s", "s", rest_min_duration_s, 1.0, "steady time before rest counts")                        \
     X("rest_filter_time_constant_s", "s", rest_filter_time_constant_s, 1.0, "time constant of the rest detector's means")         \
     X("rest_gyro_deviation_dps", "deg/s", rest_gyro_deviation_rads, kDeg, "rest: largest distance of a sample's rate from the bias") \
