@@ -13,7 +13,7 @@
 // re-initialisation after a gap (its first sample unusable), rest (zero-rate and zero-velocity
 // updates, the tilt uncertainty raised at rest, the accelerometer mean travelling during a slow
 // turn), rotations, shaking, a shock and a long vehicle-like acceleration (external acceleration,
-// the velocity prior dropped), jerks the gyro misses (rejected updates, the update taken after the
+// the velocity prior dropped; a speed input, accepted, then rejected), jerks the gyro misses (rejected updates, the update taken after the
 // rejection timeout), gyro over-range and accelerometer saturation, free fall, NaN/Inf,
 // implausible readings and time not increasing, a temperature ramp (a loaded model and the
 // learner), three ways of giving the step (time stamps, dt_s, the nominal rate), output() per
@@ -132,6 +132,7 @@ struct Segment {
     double shake_hz;  // 0: constant; else rate and acceleration times sin(2 pi f t)
     bool gyro_blind = false;  // the gyro reads its bias only: the accelerometer disagrees
     bool gap_before = false;  // 1 s without samples before the segment
+    bool speed = false;       // a forward speed at 20 Hz (the integral of ext_g.x), held after
 };
 
 struct Record {
@@ -154,7 +155,7 @@ Record make_record() {
         {3.0, {20 * kDeg, 10 * kDeg, 0}, {0.3, 0.2, 0}, 2.0},  // shaking: external acceleration
         {0.2, zero, {2.0, 0, 0}, 0},                       // a shock: |a| far from 1 g
         {2.0, zero, zero, 0},
-        {9.0, zero, {0.25, 0, 0}, 0},                      // a vehicle: sustained acceleration
+        {9.0, zero, {0.25, 0, 0}, 0, false, false, true},  // a vehicle: sustained acceleration, a speed
         {2.0, zero, zero, 0},
         {0.4, {0, 300 * kDeg, 0}, zero, 0},                // beyond the gyro's full scale
         {3.0, zero, zero, 0},                              // rest: the tilt recovered
@@ -185,7 +186,10 @@ Record make_record() {
     std::size_t gap = 0;
     Quaternion<double> q = clino::quaternion_from_up(Vec3<double>{0.17, -0.34, 0.92});
     double t = 0;
+    double speed_mps = 0;
+    bool speed_on = false;  // from the vehicle on: speed readings (then disagreeing: rejected)
     for (const Segment& seg : segments) {
+        speed_on = speed_on || seg.speed;
         const long n = std::lround(seg.duration_s * kRateHz);
         if (seg.gap_before) gap = r.samples.size();
         for (long k = 0; k < n; ++k) {
@@ -203,6 +207,8 @@ Record make_record() {
                 s.gyr_rads[i] = clip((seg.gyro_blind ? 0.0 : w[i]) + bias[i] + gyro_sigma * noise(), kGyroFullScale);
             }
             s.temp_degc = 25.0 + 10.0 * t / 60.0;
+            if (seg.speed) speed_mps += 9.80665 * seg.ext_g.x * kStep;
+            if (speed_on && r.samples.size() % 10 == 0) s.speed_mps = speed_mps;
             r.samples.push_back(s);
         }
     }
@@ -247,6 +253,7 @@ std::vector<FusionSample<T>> samples_for(Timing timing) {
         o.acc_g = {static_cast<T>(s.acc_g.x), static_cast<T>(s.acc_g.y), static_cast<T>(s.acc_g.z)};
         o.gyr_rads = {static_cast<T>(s.gyr_rads.x), static_cast<T>(s.gyr_rads.y), static_cast<T>(s.gyr_rads.z)};
         o.temp_degc = static_cast<T>(s.temp_degc);
+        o.speed_mps = static_cast<T>(s.speed_mps);
         if (timing == Timing::kStamps) o.time_s = static_cast<T>(s.time_s);  // the lap offset is added in the loop
         if (timing == Timing::kDt) {
             // The step since the last accepted sample: the second sample of the gap follows the
