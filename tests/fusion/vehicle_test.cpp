@@ -196,6 +196,11 @@ TEST(FusionVehicle, TheSpeedAxisIsAParameter) {
     EXPECT_EQ(DynamicInclinometer<double>::validate(p), FusionConfigError::kSpeedAxis);
     p.speed_axis_y = std::nan("");
     EXPECT_EQ(DynamicInclinometer<double>::validate(p), FusionConfigError::kSpeedAxis);
+    p.speed_axis_y = 1.01;  // not a unit vector
+    EXPECT_EQ(DynamicInclinometer<double>::validate(p), FusionConfigError::kSpeedAxis);
+    p.speed_axis_y = -0.6;
+    p.speed_axis_z = 0.8;
+    EXPECT_EQ(DynamicInclinometer<double>::validate(p), FusionConfigError::kNone);
     // The vehicle moving along -y of a sensor turned by 90 deg about z: the same result as +x.
     const auto rec = vehicle_record(2);
     std::vector<SimulatedSample> turned = rec;
@@ -206,7 +211,7 @@ TEST(FusionVehicle, TheSpeedAxisIsAParameter) {
     }
     Params q;
     q.speed_axis_x = 0;
-    q.speed_axis_y = -2;  // normalised
+    q.speed_axis_y = -1;
     const auto speed = speed_readings(rec, SpeedInput{}, 5);
     EXPECT_NEAR(run_aided(turned, speed, q).rms(), run_aided(rec, speed).rms(), 1e-6);
 }

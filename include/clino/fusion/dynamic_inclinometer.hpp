@@ -62,7 +62,7 @@ enum class FusionConfigError : std::uint8_t {
     kSampleRate,  // sample_rate_hz is negative, NaN or infinite
     kBiasSigma,   // gyro_bias_sigma_max_rads < gyro_bias_sigma_init_rads
     kSaturation,  // saturation_fraction outside (0, 1]
-    kSpeedAxis,   // the speed axis is zero or not finite
+    kSpeedAxis,   // the speed axis is not a unit vector
 };
 
 inline const char* describe(FusionConfigError e) noexcept {
@@ -73,7 +73,7 @@ inline const char* describe(FusionConfigError e) noexcept {
         case FusionConfigError::kSampleRate: return "sample rate must be 0 (from time stamps) or a positive number of Hz";
         case FusionConfigError::kBiasSigma: return "gyro_bias_sigma_max must be at least gyro_bias_sigma_init";
         case FusionConfigError::kSaturation: return "saturation fraction must lie in (0, 1]";
-        case FusionConfigError::kSpeedAxis: return "the speed axis must be a finite, non-zero vector";
+        case FusionConfigError::kSpeedAxis: return "the speed axis must be a unit vector";
     }
     return "unknown error";
 }
@@ -183,18 +183,17 @@ struct DynamicInclinometerParams {
     // for 2 s: 6 m), and the platform stays one for vehicle_memory_s (it stops and drives on). A vehicle's accelerations last seconds
     // (a speed-up, a curve): while in motion its external acceleration is modelled with
     // correlation time vehicle_acc_correlation_time_s, so that a sustained one does not average
-    // down into the tilt and the bias. Rest needs a mean rate below vehicle_rest_rate_rads (a
+    // down into the tilt and the bias. Rest needs a mean rate below tilt_reset_rate_rads (a
     // curve at speed is as quiet as a stop: 0.2 deg/s at 25 m/s is 0.009 g lateral) and the
     // accelerometer mean within vehicle_rest_acc_drift_g of the first quiet sample (a vehicle
     // starts off as smoothly as that: 0.005 g is reached 0.7 s into a 3 m/s^2 speed-up).
     T vehicle_detect_s = T(2);                           // s, default 2, range (0, inf)
     T vehicle_memory_s = T(60);                          // s, default 60, range (0, inf)
     T vehicle_acc_correlation_time_s = T(10);            // s, default 10 (a speed-up, a curve), range (0, 100]
-    T vehicle_rest_rate_rads = T(0.2) * kRadPerDeg<T>;   // rad/s, default 0.2 deg/s, range (0, inf)
     T vehicle_rest_acc_drift_g = T(0.005);               // g, default 0.005, range (0, inf)
 
     // ---- speed aiding (FusionSample::speed_mps: odometer, wheel speed, GNSS) ----
-    // The vehicle moves along this sensor-frame axis (configure() normalises it): its velocity is
+    // The vehicle moves along this sensor-frame unit vector (|axis| within 0.1 % of 1): its velocity is
     // speed * axis, so its acceleration is d(speed)/dt * axis plus the centripetal
     // rate x velocity. Default +x.
     T speed_axis_x = T(1);
@@ -409,11 +408,6 @@ public:
         const FusionConfigError e = validate(p);
         if (e != FusionConfigError::kNone) return e;
         params_ = p;
-        const T inv = T(1) / std::sqrt(p.speed_axis_x * p.speed_axis_x + p.speed_axis_y * p.speed_axis_y +
-                                       p.speed_axis_z * p.speed_axis_z);
-        params_.speed_axis_x *= inv;
-        params_.speed_axis_y *= inv;
-        params_.speed_axis_z *= inv;
         reset();
         return FusionConfigError::kNone;
     }
@@ -428,7 +422,7 @@ public:
                               p.rest_velocity_sigma_mps,          p.velocity_max_mps,
                               p.vehicle_memory_s,                 p.vehicle_acc_correlation_time_s,
                               p.vehicle_detect_s,
-                              p.vehicle_rest_rate_rads,           p.vehicle_rest_acc_drift_g,
+                              p.vehicle_rest_acc_drift_g,
                               p.speed_noise_mps,
                               p.rest_min_duration_s,              p.tilt_reset_still_s,
                               p.rest_filter_time_constant_s,      p.temp_time_constant_s,
@@ -455,7 +449,7 @@ public:
         if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) return FusionConfigError::kBiasSigma;
         if (!(p.saturation_fraction > T(0) && p.saturation_fraction <= T(1))) return FusionConfigError::kSaturation;
         const T axis2 = p.speed_axis_x * p.speed_axis_x + p.speed_axis_y * p.speed_axis_y + p.speed_axis_z * p.speed_axis_z;
-        if (!(axis2 > T(0)) || !std::isfinite(axis2)) return FusionConfigError::kSpeedAxis;
+        if (!(std::fabs(axis2 - T(1)) < T(2e-3))) return FusionConfigError::kSpeedAxis;
         return FusionConfigError::kNone;
     }
 
@@ -824,11 +818,15 @@ private:
         if (std::fabs(iv.time_s - s_.step_dt_s) > s_.step_dt_s * T(1.0 / 256.0)) update_step_coefficients(iv.time_s);
         predict_covariance(iv);
         for (int i = 2; i < 5; ++i) add_bias_variance(i, s_.q_bias);
-        // A velocity beyond any hand's for vehicle_detect_s: a vehicle, for vehicle_memory_s.
+        // A velocity beyond any hand's for vehicle_detect_s: a vehicle, for vehicle_memory_s. Not
+        // when still for tilt_reset_still_s with the accelerometer out of line (no vehicle
+        // accelerates that steadily): the velocity then is the drift of a tilt error.
         const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
-        const bool fast = s_.vel_mps[0] * s_.vel_mps[0] + s_.vel_mps[1] * s_.vel_mps[1] > vmax2;
+        const bool drift = s_.rest_time_s >= params_.tilt_reset_still_s && s_.rest_tilt_ok_s < params_.rest_min_duration_s;
+        const bool fast = s_.vel_mps[0] * s_.vel_mps[0] + s_.vel_mps[1] * s_.vel_mps[1] > vmax2 && !drift;
         s_.vehicle_evidence_s = fast ? s_.vehicle_evidence_s + iv.time_s : T(0);
         if (s_.vehicle_evidence_s >= params_.vehicle_detect_s) s_.vehicle_time_s = params_.vehicle_memory_s;
+        else if (drift) s_.vehicle_time_s = T(0);
         else if (s_.vehicle_time_s > T(0)) s_.vehicle_time_s -= iv.time_s;
         if (step != nullptr) {
             step->recorded = true;
@@ -1170,7 +1168,7 @@ private:
         const bool in_line = tilt_off2 < p.rest_tilt_rad * p.rest_tilt_rad + T(9) * tr_tilt;
         s_.rest_tilt_ok_s = in_line ? s_.rest_tilt_ok_s + dt : T(0);
         const T rate2 = norm_squared(s_.rest_gyro_lp - s_.bias_rads);
-        const T rate_max = s_.vehicle_time_s > T(0) ? p.vehicle_rest_rate_rads : p.rest_rate_rads;
+        const T rate_max = s_.vehicle_time_s > T(0) ? p.tilt_reset_rate_rads : p.rest_rate_rads;
         if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < rate_max * rate_max + T(9) * tr_bias))
             return false;
         if (s_.rest_tilt_ok_s >= p.rest_min_duration_s) return true;

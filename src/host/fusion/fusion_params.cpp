@@ -49,7 +49,6 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
     X("vehicle_memory_s", "s", vehicle_memory_s, 1.0, "a platform seen to be a vehicle stays one this long")         \
     X("vehicle_acc_correlation_time_s", "s", vehicle_acc_correlation_time_s, 1.0,                                     \
       "correlation time of a vehicle's external acceleration")                                                        \
-    X("vehicle_rest_rate_dps", "deg/s", vehicle_rest_rate_rads, kDeg, "rest in a vehicle: largest mean rate")         \
     X("vehicle_rest_acc_drift_g", "g", vehicle_rest_acc_drift_g, 1.0, "rest in a vehicle: largest travel of the accelerometer mean") \
     X("rest_velocity_sigma_mps", "m/s", rest_velocity_sigma_mps, 1.0, "velocity at rest, 1 sigma")                  \
     X("speed_axis_x", "1", speed_axis_x, 1.0, "vehicle axis of the speed input, sensor frame, x component")            \
