@@ -180,7 +180,7 @@ void apply(SimulateFlags& f) {
     val("--max-speed", p.max_speed_mps);
     val("--max-accel", p.max_accel_mps2);
     val("--speed-noise", o.speed.noise_mps);
-    val("--speed-rate", o.speed.rate_hz);
+    opt("--speed-rate", o.speed.rate_hz);
     if (has("--speed-dropout")) o.speed.dropouts = speed_windows("--speed-dropout", f.values.at("--speed-dropout"), false);
     if (has("--speed-slip")) o.speed.slips = speed_windows("--speed-slip", f.values.at("--speed-slip"), true);
     val("--temp", p.temp_degc);
@@ -248,7 +248,7 @@ void register_simulate(CLI::App& app) {
         {"--max-speed", "MPS", "vehicle: top speed, m/s [25]"},
         {"--max-accel", "MPS2", "vehicle: largest forward/lateral acceleration, m/s^2 [3]"},
         {"--speed-noise", "MPS", "vehicle: noise of the speed_mps column, 1 sigma per reading, m/s [0.1]"},
-        {"--speed-rate", "HZ", "vehicle: speed readings per second, at most the ODR [20]"},
+        {"--speed-rate", "HZ", "vehicle: speed readings per second, at most the ODR [20, or the ODR if lower]"},
         {"--speed-dropout", "T:D,...", "vehicle: no speed reading from T for D seconds (windows, comma-separated)"},
         {"--speed-slip", "T:D:F,...", "vehicle: wheel slip, the speed reading times F from T for D seconds"},
         {"--temp", "DEGC", "constant temperature; temp_cycle's middle [25]"},

@@ -131,9 +131,13 @@ TEST(SpeedCli, TheSimulatorWritesTheSpeedAtItsRateWithItsNoiseDropoutsAndSlip) {
         if (c == "speed_mps") continue;
         EXPECT_EQ(a[c], b[c]) << c;
     }
-    // A profile without a vehicle has no speed columns.
-    ASSERT_EQ(run("simulate --profile static --duration 1 -o " + dir + "/s.csv").status, 0);
+    // A profile without a vehicle has no speed columns, and ignores the speed options (at an
+    // ODR below the default speed rate, too).
+    ASSERT_EQ(run("simulate --profile static --duration 1 --odr 10 -o " + dir + "/s.csv").status, 0);
     EXPECT_FALSE(read_table(dir + "/s.csv").has("speed_mps"));
+    // Below 20 Hz the default speed rate is the ODR: a reading in every row.
+    ASSERT_EQ(run("simulate --profile vehicle --duration 5 --odr 10 -o " + dir + "/v10.csv").status, 0);
+    for (double v : read_table(dir + "/v10.csv")["speed_mps"]) EXPECT_FALSE(std::isnan(v));
     // Bad options: one line, status 2.
     for (const std::string bad : {"--speed-rate 200", "--speed-rate 0", "--speed-noise -1", "--speed-dropout 5",
                                   "--speed-slip 1:2", "--speed-slip 1:-2:1", "--speed-slip 1:2:-1"}) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "clino/host/errors.hpp"
@@ -63,15 +64,16 @@ namespace {
 // or after its instant.
 class SpeedSensor {
 public:
-    SpeedSensor(const SpeedSensorOptions& o, double odr_hz, std::uint64_t seed) : o_(o), odr_hz_(odr_hz), rng_(seed) {
+    SpeedSensor(const SpeedSensorOptions& o, double odr_hz, std::uint64_t seed)
+        : o_(o), rate_hz_(o.rate_hz.value_or(std::fmin(20.0, odr_hz))), odr_hz_(odr_hz), rng_(seed) {
         if (!(o.noise_mps >= 0) || !std::isfinite(o.noise_mps)) throw UsageError("--speed-noise: must not be negative");
-        if (!(o.rate_hz > 0) || !(o.rate_hz <= odr_hz))
+        if (!(rate_hz_ > 0) || !(rate_hz_ <= odr_hz))
             throw UsageError("--speed-rate: must be positive and at most the ODR");
         for (const SpeedWindow& w : o.slips)
             if (!(w.factor >= 0) || !std::isfinite(w.factor)) throw UsageError("--speed-slip: the factor must not be negative");
     }
     double read(long k, double t_s, double true_mps) {
-        const long j = static_cast<long>(std::floor(static_cast<double>(k) * o_.rate_hz / odr_hz_ + 1e-9));
+        const long j = static_cast<long>(std::floor(static_cast<double>(k) * rate_hz_ / odr_hz_ + 1e-9));
         if (j == last_) return std::nan("");
         last_ = j;
         const double noise = o_.noise_mps * rng_.normal();  // drawn for every reading: dropouts keep the stream
@@ -85,6 +87,7 @@ public:
 
 private:
     SpeedSensorOptions o_;
+    double rate_hz_;
     double odr_hz_;
     Rng rng_;
     long last_ = -1;
@@ -157,7 +160,9 @@ SimulateSummary run_simulate(const SimulateOptions& o) {
     summary.notes = sensors.notes;
     summary.warnings = warnings;
     summary.columns = simulate_columns(sensors, vehicle);
-    SpeedSensor speed(o.speed, sim.odr_hz(), derive_seed(o.seed, Stream::kSpeedSensor));
+    // The speed sensor of a vehicle profile (its options are not read on other profiles).
+    std::optional<SpeedSensor> speed;
+    if (vehicle) speed.emplace(o.speed, sim.odr_hz(), derive_seed(o.seed, Stream::kSpeedSensor));
 
     OutputFile file(o.output);
     CsvWriter out(file);
@@ -212,7 +217,7 @@ SimulateSummary run_simulate(const SimulateOptions& o) {
         for (int i = 0; i < 3; ++i) v[n++] = tidy(t.nongravity_g[i]);
         v[n++] = t.temp_degc;
         if (vehicle) {
-            v[n++] = speed.read(x.index, t.time_s, t.speed_mps);
+            v[n++] = speed->read(x.index, t.time_s, t.speed_mps);
             v[n++] = tidy(t.speed_mps);
         }
         row.count = n;

@@ -21,7 +21,7 @@ struct SpeedWindow {
 };
 struct SpeedSensorOptions {
     double noise_mps = 0.1;              // 1 sigma per reading
-    double rate_hz = 20.0;               // readings per second, at most the ODR
+    std::optional<double> rate_hz;       // readings per second, at most the ODR; empty: 20 Hz (the ODR if lower)
     std::vector<SpeedWindow> dropouts;   // no reading within these windows
     std::vector<SpeedWindow> slips;      // wheel slip: the reading scaled by factor
 };
