@@ -17,7 +17,8 @@
 //                    coloured (correlation time), gated
 //     velocity       the pseudo-measurement v = 0: hand-held motion goes nowhere, so a tilt
 //                    error shows as a drifting integral of the accelerometer; a vehicle's
-//                    velocity violates it and is cut loose from the tilt by the gate
+//                    velocity violates it and is cut loose from the tilt by the gate; with a
+//                    forward speed (odometer, GNSS) the velocity is measured instead
 //     rest           gyro and accelerometer steady: mean rate = b (zero-rate update), v = 0
 //   temperature    the bias follows a calibrated and/or learned slope as the die warms
 // The heading is integrated but never corrected (a tilt sensor cannot observe it); it is not in
@@ -53,6 +54,7 @@ inline constexpr std::uint16_t kFusionRejected = 1u << 5;       // accelerometer
 inline constexpr std::uint16_t kFusionReinitialised = 1u << 6;  // tilt (re)initialised from this sample: first sample, gap
 inline constexpr std::uint16_t kFusionGap = 1u << 7;            // the time step exceeded max_gap_s
 inline constexpr std::uint16_t kFusionNoEstimate = 1u << 8;     // no estimate yet: outputs are NaN
+inline constexpr std::uint16_t kFusionSpeedRejected = 1u << 9;  // a speed reading disagreed with the integrated acceleration (slip): not used
 
 enum class FusionConfigError : std::uint8_t {
     kNone = 0,
@@ -62,6 +64,7 @@ enum class FusionConfigError : std::uint8_t {
     kBiasSigma,   // gyro_bias_sigma_max_rads < gyro_bias_sigma_init_rads
     kSaturation,  // saturation_fraction outside [0.5, 1]
     kRange,       // a parameter outside its stated range (fusion_param_range())
+    kSpeedAxis,   // the speed axis is not a unit vector
 };
 
 inline const char* describe(FusionConfigError e) noexcept {
@@ -73,6 +76,7 @@ inline const char* describe(FusionConfigError e) noexcept {
         case FusionConfigError::kBiasSigma: return "gyro_bias_sigma_max must be at least gyro_bias_sigma_init";
         case FusionConfigError::kSaturation: return "saturation fraction must lie in [0.5, 1]";
         case FusionConfigError::kRange: return "outside the stated range";
+        case FusionConfigError::kSpeedAxis: return "the speed axis must be a unit vector";
     }
     return "unknown error";
 }
@@ -185,6 +189,27 @@ struct DynamicInclinometerParams {
     // A velocity spread beyond this is no hand: a vehicle or a walk. The prior is then dropped
     // (the velocity is decorrelated from the tilt) until the spread falls again. m/s, default 3.
     T velocity_max_mps = T(3);
+    // A velocity beyond velocity_max_mps for vehicle_detect_s is a vehicle (no hand keeps 3 m/s
+    // for 2 s: 6 m), and the platform stays one for vehicle_memory_s (it stops and drives on). A vehicle's accelerations last seconds
+    // (a speed-up, a curve): while in motion its external acceleration is modelled with
+    // correlation time vehicle_acc_correlation_time_s, so that a sustained one does not average
+    // down into the tilt and the bias. Rest needs a mean rate below tilt_reset_rate_rads (a
+    // curve at speed is as quiet as a stop: 0.2 deg/s at 25 m/s is 0.009 g lateral) and the
+    // accelerometer mean within vehicle_rest_acc_drift_g of the first quiet sample (a vehicle
+    // starts off as smoothly as that: 0.005 g is reached 0.7 s into a 3 m/s^2 speed-up).
+    T vehicle_detect_s = T(2);                           // s, default 2, range [0.01, 1e4]
+    T vehicle_memory_s = T(60);                          // s, default 60, range [0.1, 1e6]
+    T vehicle_acc_correlation_time_s = T(10);            // s, default 10 (a speed-up, a curve), range [0.001, 100]
+    T vehicle_rest_acc_drift_g = T(0.005);               // g, default 0.005, range [1e-4, 1]
+
+    // ---- speed aiding (FusionSample::speed_mps: odometer, wheel speed, GNSS) ----
+    // The vehicle moves along this sensor-frame unit vector (|axis| within 0.1 % of 1): its velocity is
+    // speed * axis, so its acceleration is d(speed)/dt * axis plus the centripetal
+    // rate x velocity. Default +x.
+    T speed_axis_x = T(1);
+    T speed_axis_y = T(0);
+    T speed_axis_z = T(0);
+    T speed_noise_mps = T(0.1);   // 1 sigma of one speed reading, m/s. Default 0.1, range [0.001, 100]
 
     // ---- rest detection ----
     // Rest: for at least rest_min_duration_s every sample is quiet: the rate within
@@ -253,7 +278,7 @@ struct FusionParamRange {
     bool zero_is_off;
 };
 
-inline constexpr int kFusionParamRanges = 43;
+inline constexpr int kFusionParamRanges = 48;
 
 namespace detail {
 // A range end in one byte (the table is flash on an MCU): 0 is zero, else m 10^e with m = 1, 2
@@ -311,6 +336,11 @@ const FusionRangeCode* fusion_range_codes() noexcept {
         {f(offsetof(P, motion_frequency_hz), false), rc(1, -2), rc(1, 2)},
         {f(offsetof(P, rest_velocity_sigma_mps), false), rc(1, -4), rc(1, 0)},
         {f(offsetof(P, velocity_max_mps), false), rc(1, -2), rc(1, 3)},
+        {f(offsetof(P, vehicle_detect_s), false), rc(1, -2), rc(1, 4)},
+        {f(offsetof(P, vehicle_memory_s), false), rc(1, -1), rc(1, 6)},
+        {f(offsetof(P, vehicle_acc_correlation_time_s), false), rc(1, -3), rc(1, 2)},
+        {f(offsetof(P, vehicle_rest_acc_drift_g), false), rc(1, -4), rc(1, 0)},
+        {f(offsetof(P, speed_noise_mps), false), rc(1, -3), rc(1, 2)},
         {f(offsetof(P, rest_min_duration_s), false), rc(5, -2), rc(5, 1)},
         {f(offsetof(P, rest_filter_time_constant_s), false), rc(1, -2), rc(1, 1)},
         {f(offsetof(P, rest_gyro_deviation_rads), false), 0, rc(1, 2, true)},
@@ -364,6 +394,9 @@ struct FusionSample {
     // its timer). When finite it is used, and time_s is only carried (<= 0: the sample is not
     // after the last accepted one, as a late stamp).
     T dt_s = std::numeric_limits<T>::quiet_NaN();
+    // Forward speed along params.speed_axis, m/s (odometer, wheel speed, GNSS), at any rate;
+    // NaN: none with this sample.
+    T speed_mps = std::numeric_limits<T>::quiet_NaN();
 };
 
 // What the last filter step did (the PX4 EKF2 innovation record).
@@ -393,6 +426,8 @@ struct FusionInterval {
     Vec3<T> gyr_rest{};       // sum of the raw rates of the samples at rest
     T rest_time_s = T(0);
     int rest_samples = 0;
+    T speed_v[2] = {T(0), T(0)};  // sum of the speed readings' velocities minus the integrated ones
+    int speed_samples = 0;
 };
 
 // Everything that changes per sample: copy it to checkpoint, set_state() to restore.
@@ -424,6 +459,7 @@ struct DynamicInclinometerState {
     T alpha_vel = T(1);
     T ext_per_step = T(1);    // max(1, ext_acc_correlation_time_s / step)
     T vel_per_step = T(1);    // max(1, velocity_correlation_time_s / step)
+    T vehicle_per_step = T(1);  // max(1, vehicle_acc_correlation_time_s / step)
 
     Vec3<T> rest_gyro_lp{};   // rest detection: low-passes since the quiet began
     Vec3<T> rest_acc_lp{};
@@ -432,6 +468,10 @@ struct DynamicInclinometerState {
     T rest_tilt_ok_s = T(0);  // ... and the accelerometer in line with the tilt
     T ext_var_g2 = T(0);      // external-acceleration variance estimate per axis
     T vel_var_m2s2 = T(0);    // velocity variance estimate per axis
+    T vehicle_time_s = T(0);  // > 0: a vehicle was seen within vehicle_memory_s (time left)
+    T vehicle_evidence_s = T(0);  // how long the velocity has been beyond velocity_max_mps
+    T speed_reject_s = T(0);  // time since the last accepted speed reading (rejections, dropouts)
+    bool speed_locked = false;  // the velocity follows the speed readings (speed aiding on)
     T reject_time_s = T(0);   // consecutive rejected accelerometer updates
     T rest_reject_time_s = T(0);  // consecutive rejected zero-rate updates
     T saturation_time_s = T(0);  // consecutive gyro over-range
@@ -530,6 +570,8 @@ public:
             return v == T(0) ? FusionConfigError::kZero : FusionConfigError::kRange;
         }
         if (p.gyro_bias_sigma_max_rads < p.gyro_bias_sigma_init_rads) return FusionConfigError::kBiasSigma;
+        const T axis2 = p.speed_axis_x * p.speed_axis_x + p.speed_axis_y * p.speed_axis_y + p.speed_axis_z * p.speed_axis_z;
+        if (!(std::fabs(axis2 - T(1)) < T(2e-3))) return FusionConfigError::kSpeedAxis;
         return FusionConfigError::kNone;
     }
 
@@ -665,9 +707,19 @@ public:
         s_.vel_mps[0] += kGravity_mps2<T> * dt * f.x;
         s_.vel_mps[1] += kGravity_mps2<T> * dt * f.y;
         s_.acc_g = a;
+        FusionInterval<T>& iv = s_.interval;
+
+        // ---- speed: the velocity it says, s (R u)_xy, minus the integrated one (the innovation:
+        // the velocity integrates the same specific force until the step's end) ----
+        if (std::fabs(in.speed_mps) < T(1000)) {  // false for NaN
+            const Params& p = params_;
+            for (int r = 0; r < 2; ++r)
+                iv.speed_v[r] += in.speed_mps * (R.m[r][0] * p.speed_axis_x + R.m[r][1] * p.speed_axis_y +
+                                                 R.m[r][2] * p.speed_axis_z) - s_.vel_mps[r];
+            ++iv.speed_samples;
+        }
 
         // ---- the error transition of this sample, accumulated ----
-        FusionInterval<T>& iv = s_.interval;
         T q_tilt = s_.q_gyro + s_.q_scale * norm_squared(w) + missed_tilt_var;
         if (gyr_sat) {
             // The rate beyond the full scale is unknown and persists: its angle grows
@@ -707,6 +759,13 @@ public:
             const T m = n2 * inv - T(1);  // |a| - 1 g
             const T m2 = m * m;
             iv.f = iv.f + f;
+            if (s_.speed_locked) {
+                // Aided, the centripetal acceleration of the vehicle, (R w) x v with the measured
+                // horizontal velocity, is no external one.
+                const T wz = (R.m[2][0] * w.x + R.m[2][1] * w.y + R.m[2][2] * w.z) / kGravity_mps2<T>;
+                iv.f.x += wz * s_.vel_mps[1];
+                iv.f.y -= wz * s_.vel_mps[0];
+            }
             iv.acc_time_s += dt;
             ++iv.acc_samples;
             if (m2 > params_.ext_acc_flag_g * params_.ext_acc_flag_g) flags |= kFusionExternalAcc;
@@ -944,6 +1003,8 @@ private:
         s_.ext_per_step = e > T(1) ? e : T(1);
         const T v = p.velocity_correlation_time_s / step;
         s_.vel_per_step = v > T(1) ? v : T(1);
+        const T c = p.vehicle_acc_correlation_time_s / step;
+        s_.vehicle_per_step = c > T(1) ? c : T(1);
     }
 
     // Tilt from one accelerometer reading; the bias (and its uncertainty) is kept if known.
@@ -967,6 +1028,7 @@ private:
         reset_velocity(s_.P);
         s_.vel_mps[0] = s_.vel_mps[1] = T(0);
         s_.vel_var_m2s2 = T(0);
+        s_.speed_locked = false;
         s_.q = quaternion_from_up(a);
         s_.acc_g = a;
         s_.rate_rads = Vec3<T>{};
@@ -998,6 +1060,16 @@ private:
         if (std::fabs(iv.time_s - s_.step_dt_s) > s_.step_dt_s * T(1.0 / 256.0)) update_step_coefficients(iv.time_s);
         predict_covariance(iv);
         for (int i = 2; i < 5; ++i) add_bias_variance(i, s_.q_bias);
+        // A velocity beyond any hand's for vehicle_detect_s: a vehicle, for vehicle_memory_s. Not
+        // when still for tilt_reset_still_s with the accelerometer out of line (no vehicle
+        // accelerates that steadily): the velocity then is the drift of a tilt error.
+        const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
+        const bool drift = s_.rest_time_s >= params_.tilt_reset_still_s && s_.rest_tilt_ok_s < params_.rest_min_duration_s;
+        const bool fast = s_.vel_mps[0] * s_.vel_mps[0] + s_.vel_mps[1] * s_.vel_mps[1] > vmax2 && !drift;
+        s_.vehicle_evidence_s = fast ? s_.vehicle_evidence_s + iv.time_s : T(0);
+        if (s_.vehicle_evidence_s >= params_.vehicle_detect_s) s_.vehicle_time_s = params_.vehicle_memory_s;
+        else if (drift) s_.vehicle_time_s = T(0);
+        else if (s_.vehicle_time_s > T(0)) s_.vehicle_time_s -= iv.time_s;
         if (step != nullptr) {
             step->recorded = true;
             step->chained = true;
@@ -1048,10 +1120,13 @@ private:
             }
             // Zero velocity. A velocity far from zero was integrated from an acceleration the
             // prior had already let go (a vehicle that stopped): reset it without touching the tilt.
+            // With the speed the velocity is measured (a vehicle cruising straight is as quiet as a
+            // stop): no zero velocity.
             const T rv = params_.rest_velocity_sigma_mps * params_.rest_velocity_sigma_mps;
             const T v0 = s_.vel_mps[0] + dx[5], v1 = s_.vel_mps[1] + dx[6];
             const T sv = s_.P[idx(5, 5)] + s_.P[idx(6, 6)] + T(2) * rv;
-            if (v0 * v0 + v1 * v1 > params_.gate_sigma * params_.gate_sigma * sv) {
+            if (s_.speed_locked || iv.speed_samples > 0) {
+            } else if (v0 * v0 + v1 * v1 > params_.gate_sigma * params_.gate_sigma * sv) {
                 decouple_velocity(step);
                 s_.vel_mps[0] = s_.vel_mps[1] = T(0);
                 if (step != nullptr) step->vel_prior[0] = step->vel_prior[1] = T(0);
@@ -1062,9 +1137,10 @@ private:
             }
             s_.vel_var_m2s2 = T(0);
             s_.diag.velocity_sigma_mps = params_.rest_velocity_sigma_mps;
-        } else {
+        } else if (!s_.speed_locked && iv.speed_samples == 0) {
             update_velocity(dx, flags, step);
         }
+        if (s_.speed_locked || iv.speed_samples > 0) update_speed(dx, flags, step);
         if (iv.acc_samples > 0) update_accelerometer(dx, rest, flags, step);
 
         // ---- inject the error estimate into the nominal state ----
@@ -1123,12 +1199,17 @@ private:
         const T* P = s_.P;
         const T n0 = -s_.vel_mps[0] - dx[5];
         const T n1 = -s_.vel_mps[1] - dx[6];
-        const T p55 = P[idx(5, 5)], p66 = P[idx(6, 6)], p56 = P[idx(5, 6)];
+        const T p55 = P[idx(5, 5)], p66 = P[idx(6, 6)];
         // The spread of the true velocity: what the innovation holds beyond P, at least the
         // floor, and at least what the external acceleration implies at the motion frequency.
         const T inst = T(0.5) * (n0 * n0 + n1 * n1 - p55 - p66);
         s_.vel_var_m2s2 += s_.alpha_vel * (inst - s_.vel_var_m2s2);
-        if (s_.vel_var_m2s2 > params_.velocity_max_mps * params_.velocity_max_mps) {
+        const T vmax2 = params_.velocity_max_mps * params_.velocity_max_mps;
+        if (s_.vehicle_time_s > T(0)) {  // a vehicle's velocity is not bounded: no prior
+            decouple_velocity(step);
+            return;
+        }
+        if (s_.vel_var_m2s2 > vmax2) {
             decouple_velocity(step);  // no hand moves like this: the prior does not hold
             flags |= kFusionExternalAcc;
             return;
@@ -1139,16 +1220,24 @@ private:
         const T from_acc = k * k * s_.ext_var_g2;
         if (from_acc > var) var = from_acc;
         s_.diag.velocity_sigma_mps = std::sqrt(var);
-        const T r = var * s_.vel_per_step;
-        const T s00 = p55 + r, s11 = p66 + r;
-        const T nis = (s11 * n0 * n0 - T(2) * p56 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - p56 * p56);
-        if (nis > params_.gate_sigma * params_.gate_sigma) {
+        if (!fuse_velocity(T(0), T(0), var * s_.vel_per_step, dx)) {
             decouple_velocity(step);
             flags |= kFusionExternalAcc;
-            return;
         }
+    }
+
+    // The velocity measured as (z0, z1), variance r per axis; false, and nothing done, beyond
+    // the gate.
+    bool fuse_velocity(T z0, T z1, T r, T (&dx)[kFusionStates]) noexcept {
+        const T* P = s_.P;
+        const T n0 = z0 - s_.vel_mps[0] - dx[5];
+        const T n1 = z1 - s_.vel_mps[1] - dx[6];
+        const T s00 = P[idx(5, 5)] + r, s11 = P[idx(6, 6)] + r, s01 = P[idx(5, 6)];
+        const T nis = (s11 * n0 * n0 - T(2) * s01 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - s01 * s01);
+        if (nis > params_.gate_sigma * params_.gate_sigma) return false;
         scalar_update(5, n0, r, dx);
-        scalar_update(6, -s_.vel_mps[1] - dx[6], r, dx);
+        scalar_update(6, z1 - s_.vel_mps[1] - dx[6], r, dx);
+        return true;
     }
 
     // The velocity no longer says anything about tilt or bias: drop its correlations and make it
@@ -1178,6 +1267,37 @@ private:
         if (step == nullptr) return;
         reset_velocity(step->P_prior);
         step->velocity_decoupled = true;
+    }
+
+    // Speed aiding: the velocity the speed readings of the step say, s (R u)_xy (their mean,
+    // each carried to the step's end by the specific force since), against the integrated
+    // velocity. A tilt error makes that velocity drift at g e: the speed removes the vehicle's
+    // longitudinal acceleration in integrated form (a differentiated 0.1 m/s at 20 Hz would be
+    // 3 m/s^2 of noise), and its cross part (zero: a vehicle does not slide) the lateral one. A
+    // reading beyond the gate (wheel slip, a wrong reading) is rejected and flagged. No accepted
+    // reading for reject_timeout_s (rejections, a dropout) ends the aiding; the next reading
+    // restarts the velocity from the speed without touching the tilt.
+    void update_speed(T (&dx)[kFusionStates], std::uint16_t& flags, FusionStep<T>* step) noexcept {
+        FusionInterval<T>& iv = s_.interval;
+        s_.speed_reject_s += iv.time_s;
+        if (s_.speed_reject_s >= params_.reject_timeout_s) s_.speed_locked = false;
+        if (iv.speed_samples == 0) return;
+        const T n = static_cast<T>(iv.speed_samples);
+        const T z0 = iv.speed_v[0] / n + s_.vel_mps[0], z1 = iv.speed_v[1] / n + s_.vel_mps[1];
+        const T r = params_.speed_noise_mps * params_.speed_noise_mps / n;
+        if (!s_.speed_locked) {  // the velocity starts from the speed: no tilt information yet
+            decouple_velocity(step);
+            const T any_road_speed2 = T(1e4);  // (100 m/s)^2
+            raise_variance(5, any_road_speed2 - s_.P[idx(5, 5)], step);
+            raise_variance(6, any_road_speed2 - s_.P[idx(6, 6)], step);
+            s_.speed_locked = true;
+            s_.speed_reject_s = T(0);
+        }
+        if (!fuse_velocity(z0, z1, r, dx)) {
+            flags |= kFusionSpeedRejected;
+            return;
+        }
+        s_.speed_reject_s = T(0);
     }
 
     // The mean specific force of the interval in the Earth frame (vibration and noise average
@@ -1214,7 +1334,8 @@ private:
         T v_ext = s_.ext_var_g2 > floor2 ? s_.ext_var_g2 : floor2;
         if (m2 > v_ext) v_ext = m2;
         if (v_ext > params_.ext_acc_flag_g * params_.ext_acc_flag_g) flags |= kFusionExternalAcc;
-        T r_meas = r_white + v_ext * s_.ext_per_step;
+        // A vehicle's acceleration lasts (a speed-up, a curve); at a stop there is none.
+        T r_meas = r_white + v_ext * (s_.vehicle_time_s > T(0) && !rest ? s_.vehicle_per_step : s_.ext_per_step);
 
         // Gate on the normalised innovation squared, S = P_ee + r I.
         const T gate2 = params_.gate_sigma * params_.gate_sigma;
@@ -1303,7 +1424,8 @@ private:
             const T al = s_.alpha_rest;
             s_.rest_gyro_lp = s_.rest_gyro_lp + al * (gyr - s_.rest_gyro_lp);
             s_.rest_acc_lp = s_.rest_acc_lp + al * (a - s_.rest_acc_lp);
-            if (norm_squared(s_.rest_acc_lp - s_.rest_acc_first) > p.rest_acc_drift_g * p.rest_acc_drift_g) {
+            const T drift = s_.vehicle_time_s > T(0) ? p.vehicle_rest_acc_drift_g : p.rest_acc_drift_g;
+            if (norm_squared(s_.rest_acc_lp - s_.rest_acc_first) > drift * drift) {
                 s_.rest_time_s = s_.rest_tilt_ok_s = T(0);  // the mean moves: start again from here
                 return false;
             }
@@ -1312,7 +1434,8 @@ private:
         const bool in_line = tilt_off2 < p.rest_tilt_rad * p.rest_tilt_rad + T(9) * tr_tilt;
         s_.rest_tilt_ok_s = in_line ? s_.rest_tilt_ok_s + dt : T(0);
         const T rate2 = norm_squared(s_.rest_gyro_lp - s_.bias_rads);
-        if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < p.rest_rate_rads * p.rest_rate_rads + T(9) * tr_bias))
+        const T rate_max = s_.vehicle_time_s > T(0) ? p.tilt_reset_rate_rads : p.rest_rate_rads;
+        if (s_.rest_time_s < p.rest_min_duration_s || !(rate2 < rate_max * rate_max + T(9) * tr_bias))
             return false;
         if (s_.rest_tilt_ok_s >= p.rest_min_duration_s || s_.tilt_unconfirmed) return true;
         // Still for long, and the rate surely near zero: the accelerometer is right (above).
