@@ -1270,8 +1270,8 @@ private:
     }
 
     // Speed aiding: the velocity the speed readings of the step say, s (R u)_xy (their mean,
-    // each carried to the step's end by the specific force since), against the integrated
-    // velocity. A tilt error makes that velocity drift at g e: the speed removes the vehicle's
+    // each against the velocity integrated up to its sample), against the integrated velocity.
+    // A tilt error makes that velocity drift at g e: the speed removes the vehicle's
     // longitudinal acceleration in integrated form (a differentiated 0.1 m/s at 20 Hz would be
     // 3 m/s^2 of noise), and its cross part (zero: a vehicle does not slide) the lateral one. A
     // reading beyond the gate (wheel slip, a wrong reading) is rejected and flagged. No accepted
@@ -1287,9 +1287,9 @@ private:
         const T r = params_.speed_noise_mps * params_.speed_noise_mps / n;
         if (!s_.speed_locked) {  // the velocity starts from the speed: no tilt information yet
             decouple_velocity(step);
-            const T any_road_speed2 = T(1e4);  // (100 m/s)^2
-            raise_variance(5, any_road_speed2 - s_.P[idx(5, 5)], step);
-            raise_variance(6, any_road_speed2 - s_.P[idx(6, 6)], step);
+            const T wide = T(1e4) - params_.velocity_sigma_mps * params_.velocity_sigma_mps;  // (100 m/s)^2
+            raise_variance(5, wide, step);
+            raise_variance(6, wide, step);
             s_.speed_locked = true;
             s_.speed_reject_s = T(0);
         }
