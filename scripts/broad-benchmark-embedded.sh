@@ -6,8 +6,9 @@
 #
 #   scripts/broad-benchmark-embedded.sh [OUT_DIR]      (default: build/embedded)
 #
-# Fails when the image exceeds the budget: 12 KB of flash, 1 KB of RAM (ctest fusion_cortex_m4f_size;
-# exit code 77, skipped, without the toolchain).
+# Fails when the image exceeds the budget: 14 KB of flash, 1.125 KB of RAM (ctest
+# fusion_cortex_m4f_size; exit code 77, skipped, without the toolchain). The budget was 12 KB / 1 KB
+# before the vehicle model, the speed aiding and the fault checks (docs/benchmarks.md).
 #
 # Flash = .isr_vector + .text + .rodata + .ARM.exidx + .init_array + .data, RAM = .data + .bss
 # (the stack is separate). The flags are those of cmake/arm-none-eabi-cortex-m4f.cmake.
@@ -54,7 +55,8 @@ arm-none-eabi-nm -S --size-sort -C "$out/fw_fusion.elf" | awk '$3 ~ /^[TtWw]$/' 
 if [ -n "$bad" ]; then echo "FORBIDDEN in the image: $bad"; exit 1; fi
 echo "link map: no heap, exception or RTTI symbols"
 flash=$((ff - bf)); ram=$((fr - br))
-if [ "$flash" -gt 12288 ] || [ "$ram" -gt 1024 ]; then
-  echo "over the budget of 12288 B flash / 1024 B RAM"
+flash_budget=14336 ram_budget=1152
+if [ "$flash" -gt "$flash_budget" ] || [ "$ram" -gt "$ram_budget" ]; then
+  echo "over the budget of $flash_budget B flash / $ram_budget B RAM"
   exit 1
 fi

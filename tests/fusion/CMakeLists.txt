@@ -16,7 +16,7 @@ gtest_discover_tests(clino_fusion_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS f
 # The host no-heap proof replaces malloc/new for its whole program: a separate executable.
 add_subdirectory(no_heap)
 
-# The Cortex-M4F budget of the filter (12 KB flash, 1 KB RAM): built and measured by the script;
+# The Cortex-M4F budget of the filter (14 KB flash, 1.125 KB RAM): built and measured by the script;
 # skipped (77) without arm-none-eabi-g++.
 add_test(NAME fusion_cortex_m4f_size
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/broad-benchmark-embedded.sh ${CMAKE_CURRENT_BINARY_DIR}/m4f)
