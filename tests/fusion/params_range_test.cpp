@@ -54,6 +54,8 @@ TEST(FusionParamRanges, EveryFileParameterHasOneRange) {
     std::set<int> used;
     for (const auto& info : host::fusion_param_table()) {
         if (info.field == nullptr) continue;  // learn_tempco: 0 or 1
+        // The speed axis is one unit vector, checked as such (FusionVehicle.TheSpeedAxisIsAParameter).
+        if (std::string(info.name).rfind("speed_axis_", 0) == 0) continue;
         int found = -1;
         for (int i = 0; i < kFusionParamRanges; ++i)
             if (r[i].offset == offset_of(info.field)) found = i;

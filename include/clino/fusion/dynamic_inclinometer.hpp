@@ -492,6 +492,7 @@ struct DynamicInclinometerState {
     // rest has confirmed yet.
     Vec3<T> acc_in_g{};
     Vec3<T> gyr_in_rads{};
+    bool noiseless_source = false;  // six axes repeated bit for bit while still: no noise at all
     Vec3<T> spike_rads{};
     bool spike_pending = false;
     bool missed_before = false;  // the last sample had samples missing before it
@@ -887,9 +888,13 @@ private:
         if (first) return false;
         // Frozen: both sensors bit for bit the previous sample while the gyro says the sensor
         // turns (a stalled bus or logger repeating its last sample; a noisy reading never
-        // repeats on six axes). A still, noise-free reading repeats by nature and does no harm.
+        // repeats on six axes). A still, noise-free reading repeats by nature and does no harm;
+        // a source seen to do so (a simulation without noise) repeats in a steady turn as well,
+        // so its repeats are never a freeze.
         const T dev = params_.rest_gyro_deviation_rads;
-        if (repeated && norm_squared(s_.rate_rads) > dev * dev) return true;  // the rate repeated, bias-corrected
+        const bool turning = norm_squared(s_.rate_rads) > dev * dev;  // the rate repeated, bias-corrected
+        if (repeated && !turning) s_.noiseless_source = true;
+        if (repeated && turning && !s_.noiseless_source) return true;
         return gyro_spike(in.gyr_rads);
     }
 
