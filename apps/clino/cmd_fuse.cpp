@@ -39,11 +39,17 @@ Output, one row per input row
 Parameters
   --params FILE reads a JSON object {"name": value} (docs/fusion.md lists every name, unit,
   default and range); --set NAME=VALUE overrides one. --print-params writes the defaults.
+  --sensor PART sets the parameters from the part's figures (noise densities, zero-rate level,
+  bias instability, offset, sensitivity and cross-axis spread, full scales) and notes on
+  standard error every figure the part lacks (its parameter keeps the default). Precedence:
+  defaults < --sensor < --params < --set; a --cal file's offset_sigma_g and gain_sigma replace
+  the offset, sensitivity and cross-axis figures in err_deg.
 
 Examples
   clino fuse ../shared/data/broad/06_undisturbed_fast_rotation_A.csv -o attitude.csv
   clino fuse log.csv --offline -o smoothed.csv
   clino fuse log.csv --cal imu.cal.json -o attitude.csv
+  clino fuse log.csv --sensor ism330dhcx -o attitude.csv
   clino fuse day1.csv --save-gyro-tempco gyro.json -o /dev/null; clino fuse day2.csv --gyro-tempco gyro.json
   clino fuse log.csv --set gyro_full_scale_dps=2000 --set acc_full_scale_g=16)";
 
@@ -62,6 +68,11 @@ void register_fuse(CLI::App& app) {
     cmd->add_option("-o,--output", opts->output, "output CSV file (default: standard output)")->type_name("FILE");
     cmd->add_flag("--offline", opts->offline,
                   "forward filter and backward smoother over the whole file (non-causal, more accurate)");
+    cmd->add_option("--sensor", opts->sensor,
+                    "the part the log comes from: ideal, a part of the sensor database, or a part's .json file (as "
+                    "clino simulate --sensor); its figures set the noise, bias, offset and full-scale parameters, "
+                    "before --params and --set")
+        ->type_name("PART");
     cmd->add_option("--params", opts->params_path, "parameter file (JSON object of name: value)")->type_name("FILE");
     cmd->add_option("--set", opts->set, "one parameter, NAME=VALUE (repeatable; after --params)")->type_name("NAME=VALUE");
     cmd->add_flag("--print-params", *print_params, "print the parameters in effect as JSON and exit");
@@ -83,6 +94,7 @@ void register_fuse(CLI::App& app) {
     add_column_options(*cmd, opts->columns, true);
 
     cmd->callback([opts, verbose, print_params, cal_file, tempco_file] {
+        opts->note = [](const std::string& n) { std::fprintf(stderr, "clino: note: %s\n", n.c_str()); };
         if (*print_params) {
             std::fputs(host::fusion_params_json(host::fuse_params(*opts)).c_str(), stdout);
             return;

@@ -12,6 +12,12 @@ target_compile_definitions(clino_fusion_broad PRIVATE CLINO_DEFAULT_BROAD_DIR="$
 clino_strict_warnings(clino_fusion_broad)
 set_target_properties(clino_fusion_broad PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# The honesty of err_deg on the simulator's profiles with the parts' own figures.
+add_executable(clino_fusion_honesty ${PROJECT_SOURCE_DIR}/bench/fusion_honesty.cpp)
+target_link_libraries(clino_fusion_honesty PRIVATE clino::host)
+clino_strict_warnings(clino_fusion_honesty)
+set_target_properties(clino_fusion_honesty PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
 # A plain driver for instruction counts under callgrind (scripts/broad-benchmark-speed.sh).
 add_executable(clino_fusion_update_driver ${PROJECT_SOURCE_DIR}/bench/fusion_update_driver.cpp)
 target_link_libraries(clino_fusion_update_driver PRIVATE clino::core)

@@ -8,7 +8,8 @@ target_link_libraries(clino_fusion_tests PRIVATE clino::host clino_test_support 
 target_compile_definitions(clino_fusion_tests PRIVATE
   CLINO_EXE="$<TARGET_FILE:clino>"
   CLINO_TEST_BROAD_DIR="${CLINO_BROAD_DIR}"
-  CLINO_TEST_SCORER="${PROJECT_SOURCE_DIR}/../shared/tools/score_inclination.py")
+  CLINO_TEST_SCORER="${PROJECT_SOURCE_DIR}/../shared/tools/score_inclination.py"
+  CLINO_TEST_SENSOR_DIR="${PROJECT_SOURCE_DIR}/data/sensors")
 add_dependencies(clino_fusion_tests clino)
 clino_strict_warnings(clino_fusion_tests)
 gtest_discover_tests(clino_fusion_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fusion)

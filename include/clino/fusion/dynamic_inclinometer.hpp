@@ -134,6 +134,15 @@ struct DynamicInclinometerParams {
     // filter. A calibration with offset_sigma_g (clino calibrate) replaces it. Default 0.005 g
     // (a factory- or user-calibrated part; untrimmed MEMS offsets are 0.02-0.05 g). Range [0, 0.1].
     T acc_offset_sigma_g = T(0.005);
+    // 1 sigma of the sensitivity (gain) error per axis, relative (0.02 = 2 %), and of the
+    // cross-axis sensitivity (the fraction of one axis's force read on another). Like the
+    // offset they tilt the reading at rest as much as in motion, by an amount that depends on
+    // the orientation (a gain error does nothing to a level sensor), so they enter
+    // tilt_sigma_rad only. A calibration's gain_sigma replaces them (the cross-axis term only
+    // when it fitted a full matrix). Default 0: the default offset sigma stands for the whole
+    // calibration residual. clino fuse --sensor sets them from the part. Range [0, 0.1].
+    T acc_sensitivity_sigma = T(0);
+    T acc_cross_axis_sigma = T(0);
     // Fraction of a full scale that counts as saturated. Default 0.98, range (0, 1].
     T saturation_fraction = T(0.98);
 
@@ -336,7 +345,7 @@ struct DynamicInclinometerOutput {
     Vec3<T> gravity_g;        // what gravity alone makes the accelerometer read (= up, 1 g)
     Vec3<T> linear_acc_g;     // calibrated reading minus gravity, sensor frame, g
     Vec3<T> gyro_bias_rads;   // bias estimate, sensor frame
-    T tilt_sigma_rad;         // predicted RMS tilt error: sqrt(P_ex + P_ey + 2 offset sigma^2)
+    T tilt_sigma_rad;         // predicted RMS tilt error: sqrt(P_ex + P_ey + accelerometer_tilt_variance_rad2(up))
     std::uint16_t flags;
 };
 
@@ -394,6 +403,7 @@ public:
                                   p.gyro_scale_noise_per_rthz,   p.gyro_delay_periods,
                                   p.gyro_full_scale_rads,        p.gyro_saturation_excess_rads,
                                   p.acc_full_scale_g,            p.acc_offset_sigma_g,
+                                  p.acc_sensitivity_sigma,       p.acc_cross_axis_sigma,
                                   p.ext_acc_flag_g,
                                   p.rest_gyro_deviation_rads,    p.rest_acc_deviation_g,
                                   p.rest_rate_rads,              p.rest_tilt_rad,
@@ -623,13 +633,31 @@ public:
     }
     Vec3<T> up() const noexcept { return up_in_sensor(quaternion()); }
     const Vec3<T>& gyro_bias_rads() const noexcept { return s_.bias_rads; }
-    // The predicted RMS tilt error: the filter's tilt covariance plus the accelerometer offset
-    // uncertainty on both horizontal axes (an offset b tilts the reading by b rad).
+    // The predicted RMS tilt error: the filter's tilt covariance plus what the accelerometer's
+    // own errors tilt its reading by, at the current attitude.
     T tilt_sigma_rad() const noexcept {
-        const T so = calibrated_ && calibration_.offset_sigma_g > T(0) ? calibration_.offset_sigma_g
-                                                                      : params_.acc_offset_sigma_g;
-        const T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + T(2) * so * so;
+        const T v = s_.P[idx(0, 0)] + s_.P[idx(1, 1)] + accelerometer_tilt_variance_rad2(up_in_sensor(s_.q));
         return v > T(0) ? std::sqrt(v) : T(0);
+    }
+    // The expected squared tilt of the accelerometer's reading by its offset, sensitivity and
+    // cross-axis errors (1 sigma each, independent per axis; a calibration's residuals replace
+    // the parameters) with the upward vertical `up` (unit, sensor frame): the part of the error
+    // vector perpendicular to up, rad^2. An offset o tilts by |o_perp|^2 = 2 so^2 in any
+    // attitude; a gain error e_i u_i by ss^2 (1 - sum u_i^4); a coupling C_ij u_j by
+    // sc^2 (1 + sum u_i^4) (docs/fusion.md derives them). No filter removes them.
+    T accelerometer_tilt_variance_rad2(const Vec3<T>& up) const noexcept {
+        const bool cal = calibrated_;
+        const T so = cal && calibration_.offset_sigma_g > T(0) ? calibration_.offset_sigma_g : params_.acc_offset_sigma_g;
+        const bool gains = cal && calibration_.gain_sigma > T(0);
+        const T ss = gains ? calibration_.gain_sigma : params_.acc_sensitivity_sigma;
+        const T sc = gains && full_matrix(calibration_.gain) ? calibration_.gain_sigma : params_.acc_cross_axis_sigma;
+        T v = T(2) * so * so;
+        if (ss > T(0) || sc > T(0)) {
+            const T x2 = up.x * up.x, y2 = up.y * up.y, z2 = up.z * up.z;
+            const T n4 = x2 * x2 + y2 * y2 + z2 * z2;
+            v += ss * ss * (T(1) - n4) + sc * sc * (T(1) + n4);
+        }
+        return v;
     }
 
     static constexpr int idx(int i, int j) noexcept { return fusion_index(i, j); }
@@ -642,6 +670,13 @@ private:
         {6, 12, 17, 21, 24, 26, 27}};
     static_assert(kIndex[3][5] == fusion_index(3, 5) && kIndex[6][6] == kFusionPacked - 1, "index table");
 
+    // A calibration matrix with off-diagonal terms fitted the cross-axis sensitivity too.
+    static bool full_matrix(const Mat3<T>& m) noexcept {
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                if (i != j && m.m[i][j] != T(0)) return true;
+        return false;
+    }
     static bool finite(const Vec3<T>& v) noexcept {
         return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
     }

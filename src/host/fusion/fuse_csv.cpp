@@ -6,6 +6,7 @@
 
 #include "clino/host/errors.hpp"
 #include "clino/host/fusion/gyro_temperature_file.hpp"
+#include "clino/host/fusion/part_params.hpp"
 #include "clino/host/io/acc_unit_check.hpp"
 #include "clino/host/io/csv_writer.hpp"
 #include "clino/host/io/output_file.hpp"
@@ -189,6 +190,12 @@ const std::vector<std::string>& fuse_csv_columns() {
 
 FusionParams fuse_params(const FuseCsvOptions& o) {
     FusionParams p;
+    if (!o.sensor.empty()) {
+        const PartFusionParams part = fusion_params_for_part(o.sensor, p);
+        p = part.params;
+        if (o.note)
+            for (const std::string& n : part.notes) o.note(n);
+    }
     if (!o.params_path.empty()) p = load_fusion_params(o.params_path, p);
     for (const std::string& s : o.set) set_fusion_param(p, s);
     if (o.odr_hz > 0) p.sample_rate_hz = o.odr_hz;

@@ -33,6 +33,10 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
       "accelerometer white noise")                                                                                   \
     X("acc_full_scale_g", "g", acc_full_scale_g, 1.0, "accelerometer full scale; 0: no saturation check")           \
     X("acc_offset_sigma_g", "g", acc_offset_sigma_g, 1.0, "accelerometer offset left after calibration, 1 sigma")   \
+    X("acc_sensitivity_sigma_pct", "%", acc_sensitivity_sigma, 0.01,                                                 \
+      "accelerometer sensitivity error left, 1 sigma per axis (err_deg only)")                                       \
+    X("acc_cross_axis_sigma_pct", "%", acc_cross_axis_sigma, 0.01,                                                   \
+      "accelerometer cross-axis sensitivity left, 1 sigma (err_deg only)")                                           \
     X("saturation_fraction", "1", saturation_fraction, 1.0, "fraction of a full scale that counts as saturated")     \
     X("ext_acc_floor_g", "g", ext_acc_floor_g, 1.0, "smallest external acceleration assumed, 1 sigma per axis")      \
     X("ext_acc_time_constant_s", "s", ext_acc_time_constant_s, 1.0, "averaging time of the external-acceleration estimate") \

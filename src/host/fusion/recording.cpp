@@ -141,10 +141,6 @@ std::vector<FusionEstimate> filter_recording(const std::vector<FusionSample<doub
 }
 
 std::vector<FusionEstimate> smooth_recording(const std::vector<FusionSample<double>>& samples, const FusionSetup& setup) {
-    // The accelerometer offset uncertainty, which no smoothing removes (as tilt_sigma_rad()).
-    const double so = setup.calibration.offset_sigma_g > 0 ? setup.calibration.offset_sigma_g
-                                                            : setup.params.acc_offset_sigma_g;
-    const double offset_var = 2 * so * so;
     // Forward: the online estimate of every row, and a record at every filter step.
     Filter f = make_filter(setup);
     std::vector<FusionEstimate> out;
@@ -178,7 +174,7 @@ std::vector<FusionEstimate> smooth_recording(const std::vector<FusionSample<doub
     std::vector<Quaternion<double>> qs(n);
     qs[n - 1] = rec[n - 1].q;
     Mat Ps = unpack(rec[n - 1].P);
-    sigma[n - 1] = std::sqrt(Ps[0][0] + Ps[1][1] + offset_var);
+    sigma[n - 1] = std::sqrt(Ps[0][0] + Ps[1][1]);
     for (std::size_t j = n - 1; j-- > 0;) {
         const Record& cur = rec[j];
         const Record& next = rec[j + 1];
@@ -189,7 +185,7 @@ std::vector<FusionEstimate> smooth_recording(const std::vector<FusionSample<doub
             d[j] = Vec7{};
             qs[j] = cur.q;
             Ps = P;
-            sigma[j] = std::sqrt(P[0][0] + P[1][1] + offset_var);
+            sigma[j] = std::sqrt(P[0][0] + P[1][1]);
             continue;
         }
         const Mat Ct = solve(L, transition_times(next.step, P));  // C^T = P_prior^-1 F P
@@ -227,19 +223,20 @@ std::vector<FusionEstimate> smooth_recording(const std::vector<FusionSample<doub
                 for (int m = 0; m < kN; ++m) v += CD[a][m] * Ct[m][b];
                 Ps[a][b] = v;
             }
-        const double tr = Ps[0][0] + Ps[1][1] + offset_var;
+        const double tr = Ps[0][0] + Ps[1][1];
         sigma[j] = tr > 0 ? std::sqrt(tr) : 0.0;
     }
 
     // Every row takes the correction of the record it was propagated from (the error state
-    // changes little within a filter period).
+    // changes little within a filter period); the accelerometer's own errors, which no
+    // smoothing removes, are added at the smoothed attitude (as tilt_sigma_rad()).
     for (std::size_t k = 0; k < out.size(); ++k) {
         if (record_of[k] < 0 || (out[k].flags & kFusionNoEstimate) != 0) continue;
         const auto j = static_cast<std::size_t>(record_of[k]);
         out[k].q = normalized(tilt_rotation(d[j][0], d[j][1]) * out[k].q);
         out[k].up = up_in_sensor(out[k].q);
         out[k].bias_rads = rec[j].bias + Vec3<double>{d[j][2], d[j][3], d[j][4]};
-        out[k].tilt_sigma_rad = sigma[j];
+        out[k].tilt_sigma_rad = std::sqrt(sigma[j] * sigma[j] + f.accelerometer_tilt_variance_rad2(out[k].up));
     }
     return out;
 }

@@ -95,6 +95,11 @@ std::optional<double> for_range(const std::vector<double>& v, int range) {
 
 }  // namespace
 
+int part_range(const std::vector<double>& ranges, const std::optional<double>& asked, double preferred,
+               const char* flag, const char* unit) {
+    return choose_range(ranges, asked, preferred, flag, unit);
+}
+
 SensorSet ideal_sensor(double odr_hz) {
     if (!(odr_hz > 0) || !std::isfinite(odr_hz)) throw UsageError("--odr: must be positive");
     SensorSet s;

@@ -165,15 +165,21 @@ std::vector<std::string> known_sensor_names() {
     return names;
 }
 
-SensorSet find_sensor(const std::string& name, const PartOptions& options) {
-    if (lower(name) == "ideal") return ideal_sensor(options.odr_hz.value_or(100.0));
-    if (names_part_file(name)) return models_from_figures(figures_from_database(SensorDatabase::load_part_file(name)), options);
+bool names_ideal_sensor(const std::string& name) { return lower(name) == "ideal"; }
+
+PartFigures find_part_figures(const std::string& name) {
+    if (names_part_file(name)) return figures_from_database(SensorDatabase::load_part_file(name));
     const SensorDatabase db = SensorDatabase::load(default_sensor_dir());
     for (const SensorPart& p : db.parts())
-        if (lower(p.part) == lower(name)) return models_from_figures(figures_from_database(p), options);
+        if (lower(p.part) == lower(name)) return figures_from_database(p);
     std::string known = "ideal";
     for (const std::string& n : db.names()) known += ", " + n;
     throw UsageError("unknown sensor '" + name + "' (known: " + known + ")");
+}
+
+SensorSet find_sensor(const std::string& name, const PartOptions& options) {
+    if (names_ideal_sensor(name)) return ideal_sensor(options.odr_hz.value_or(100.0));
+    return models_from_figures(find_part_figures(name), options);
 }
 
 }  // namespace clino::host::sim

@@ -18,7 +18,8 @@ struct FuseCsvOptions {
     std::string output = "-";  // path or "-" (standard output)
     SensorColumnsSpec columns{};
     bool offline = false;                 // forward filter + backward smoother over the whole file
-    std::string params_path;              // JSON parameter file (fusion_params.hpp); empty: defaults
+    std::string sensor;                   // a part (part_params.hpp) whose figures set the parameters; empty: defaults
+    std::string params_path;              // JSON parameter file (fusion_params.hpp), after the part
     std::vector<std::string> set;         // NAME=VALUE overrides, after the file
     AccCalibration<double> calibration{};  // accelerometer calibration (identity by default)
     GyroTemperatureModel<double> gyro_temperature{};  // loaded bias-vs-temperature model (valid = false: none)
@@ -26,6 +27,7 @@ struct FuseCsvOptions {
     double odr_hz = 0.0;                  // rate of a file without a time column, Hz
     bool single_precision = false;        // run DynamicInclinometer<float> (online only)
     std::function<void(const std::string&)> warn;  // one-line warnings; may be empty
+    std::function<void(const std::string&)> note;  // how the part set the parameters; may be empty
 };
 
 struct FuseCsvSummary {
@@ -41,7 +43,8 @@ struct FuseCsvSummary {
 // The output columns, in order.
 const std::vector<std::string>& fuse_csv_columns();
 
-// The parameters the options give (file, then overrides, then --odr); throws UsageError.
+// The parameters the options give (the part, then the file, then the overrides, then --odr);
+// throws UsageError (InputError for a broken part file).
 FusionParams fuse_params(const FuseCsvOptions& options);
 
 // Runs the whole conversion. Throws UsageError / InputError; a named output file appears only

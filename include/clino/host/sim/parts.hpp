@@ -91,6 +91,13 @@ struct PartOptions {
     std::optional<double> full_scale_dps;  // gyroscope; empty: the smallest >= 250 dps
 };
 
+// The range a simulation uses: the one asked for (it must exist, else UsageError naming `flag`
+// and the part's ranges in `unit`), else the smallest at or above `preferred` (the note: >= 2 g
+// for the full [-90, 90] deg; the finest resolution that still covers it), else the largest.
+// Returns its index, or -1 when the part lists none.
+int part_range(const std::vector<double>& ranges, const std::optional<double>& asked, double preferred,
+               const char* flag, const char* unit);
+
 // Throws UsageError for a non-positive ODR, a life fraction outside [0, 1] or a full scale
 // the part does not have.
 SensorSet models_from_figures(const PartFigures& part, const PartOptions& options);

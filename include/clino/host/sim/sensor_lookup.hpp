@@ -20,6 +20,13 @@ PartFigures figures_from_database(const SensorPart& part);
 // "ideal" and the database's part names.
 std::vector<std::string> known_sensor_names();
 
+// "ideal" (case-insensitive): the perfect part of ideal_sensor(), which has no figures.
+bool names_ideal_sensor(const std::string& name);
+
+// The figures of the named database part (case-insensitive) or of a part file, as
+// find_sensor() reads them (not "ideal"). Throws as find_sensor().
+PartFigures find_part_figures(const std::string& name);
+
 // The models of the named part (case-insensitive) or of a part file. Throws UsageError
 // naming the known sensors for an unknown name, InputError for a broken database.
 SensorSet find_sensor(const std::string& name, const PartOptions& options);
