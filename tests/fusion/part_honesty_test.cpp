@@ -105,6 +105,13 @@ TEST(FusionPartParams, APartFileAsClinoSimulateTakesIt) {
         EXPECT_EQ(f.err, s.err) << name;
         EXPECT_EQ(clino_test::count_lines(f.err), 1) << f.err;
     }
+    // The part file is an input: -o naming it is refused and it stays as it was.
+    const std::string before = clino_test::read_file(path);
+    clino_test::write_file(dir + "/log.csv", "time_s,acc_x_g,acc_y_g,acc_z_g,gyr_x_dps,gyr_y_dps,gyr_z_dps\n0,0,0,1,0,0,0\n");
+    const clino_test::Result w = clino_test::run("fuse " + dir + "/log.csv --sensor " + path + " -o " + path);
+    EXPECT_EQ(w.status, 2) << w.err;
+    EXPECT_EQ(clino_test::read_file(path), before);
+    std::remove((dir + "/log.csv").c_str());
     std::remove(path.c_str());
     ::rmdir(dir.c_str());
 }

@@ -12,6 +12,7 @@
 #include "clino/host/io/output_file.hpp"
 #include "clino/host/io/row_pipe.hpp"
 #include "clino/host/io/sensor_csv_reader.hpp"
+#include "clino/host/sensors/sensor_database.hpp"
 
 namespace clino::host {
 
@@ -210,6 +211,7 @@ FuseCsvSummary run_fuse_csv(const FuseCsvOptions& o) {
         throw UsageError("--save-gyro-tempco saves what the online filter learned: not with --offline");
     const FusionParams p = fuse_params(o);
     refuse_overwriting_input(o.input, o.output);
+    if (names_part_file(o.sensor)) refuse_overwriting_input(o.sensor, o.output);  // a part file is an input
 
     SensorColumnsSpec spec = o.columns;
     spec.acc.need = Need::kRequired;
