@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -142,6 +143,28 @@ int run(int argc, char** argv) {
     };
     table("online", on);
     if (offline) table("offline", off);
+    // One drawn part is one draw of the spread: the range of its own ratio over the draws.
+    std::printf("online, drawn parts one by one: lowest and highest ratio of a single draw\n\n| profile |");
+    for (const Part& p : parts)
+        if (p.draw) std::printf(" %s |", p.label.c_str());
+    std::printf("\n|---|");
+    for (const Part& p : parts)
+        if (p.draw) std::printf("---:|");
+    std::printf("\n");
+    for (std::size_t i = 0; i < profiles.size(); ++i) {
+        std::printf("| %s |", profiles[i].c_str());
+        for (std::size_t j = 0; j < parts.size(); ++j) {
+            if (!parts[j].draw) continue;
+            double lo = 1e300, hi = 0;
+            for (std::size_t k = 0; k < jobs.size(); ++k)
+                if (jobs[k].profile == i && jobs[k].part == j) {
+                    lo = std::fmin(lo, results[k].online.ratio());
+                    hi = std::fmax(hi, results[k].online.ratio());
+                }
+            std::printf(" %.2f–%.2f |", lo, hi);
+        }
+        std::printf("\n");
+    }
     return 0;
 }
 
