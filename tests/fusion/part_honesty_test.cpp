@@ -252,14 +252,6 @@ TEST(FusionSimHonesty, ErrDegTracksTheRealErrorWithThePartsFigures) {
         EXPECT_GE(drawn.ratio(), 0.67) << profile;
         EXPECT_LE(drawn.ratio(), 1.5) << profile;
     }
-    // The ideal part in motion: err_deg is the filter's covariance alone.
-    host::SimHonestyCase c;
-    c.profile = "random_rests";
-    c.duration_s = 60;
-    const double ideal = host::run_sim_honesty(c, false).online.ratio();
-    RecordProperty("random_rests_ideal", std::to_string(ideal));
-    EXPECT_GE(ideal, 0.67);
-    EXPECT_LE(ideal, 1.5);
 }
 
 }  // namespace

@@ -158,9 +158,6 @@ PartFusionParams ideal_fusion_params(const FusionParams& base) {
     p.tempco_sigma_rads_per_degc = 0;
     p.acc_full_scale_g = 0;
     p.gyro_full_scale_rads = 0;
-    // No digital filter: a reading is the rate at its stamp, not a period late as behind a
-    // MEMS decimation filter (the default).
-    p.gyro_delay_periods = 0;
     return r;
 }
 

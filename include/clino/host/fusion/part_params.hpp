@@ -25,7 +25,8 @@ struct PartFusionParams {
 PartFusionParams fusion_params_from_figures(const sim::PartFigures& part, const FusionParams& base);
 
 // The ideal part of `clino simulate --sensor ideal`: no offset, sensitivity or cross-axis
-// error, noise far below any MEMS part, no bias, no full scale, no filter latency.
+// error, noise far below any MEMS part, no bias, no full scale; its readings are one period
+// late like any digital part's (the simulator's convention), so gyro_delay_periods stays.
 PartFusionParams ideal_fusion_params(const FusionParams& base);
 
 // By name, as `clino simulate --sensor` takes it: "ideal", a database part (case-insensitive)
