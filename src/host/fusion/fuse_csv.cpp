@@ -6,11 +6,13 @@
 
 #include "clino/host/errors.hpp"
 #include "clino/host/fusion/gyro_temperature_file.hpp"
+#include "clino/host/fusion/part_params.hpp"
 #include "clino/host/io/acc_unit_check.hpp"
 #include "clino/host/io/csv_writer.hpp"
 #include "clino/host/io/output_file.hpp"
 #include "clino/host/io/row_pipe.hpp"
 #include "clino/host/io/sensor_csv_reader.hpp"
+#include "clino/host/sensors/sensor_database.hpp"
 
 namespace clino::host {
 
@@ -198,6 +200,12 @@ const std::vector<std::string>& fuse_csv_columns() {
 
 FusionParams fuse_params(const FuseCsvOptions& o) {
     FusionParams p;
+    if (!o.sensor.empty()) {
+        const PartFusionParams part = fusion_params_for_part(o.sensor, p);
+        p = part.params;
+        if (o.note)
+            for (const std::string& n : part.notes) o.note(n);
+    }
     if (!o.params_path.empty()) p = load_fusion_params(o.params_path, p);
     for (const std::string& s : o.set) set_fusion_param(p, s);
     if (o.odr_hz > 0) p.sample_rate_hz = o.odr_hz;
@@ -222,6 +230,7 @@ FuseCsvSummary run_fuse_csv(const FuseCsvOptions& o) {
         throw UsageError("--save-gyro-tempco saves what the online filter learned: not with --offline");
     const FusionParams p = fuse_params(o);
     refuse_overwriting_input(o.input, o.output);
+    if (names_part_file(o.sensor)) refuse_overwriting_input(o.sensor, o.output);  // a part file is an input
 
     SensorColumnsSpec spec = o.columns;
     spec.acc.need = Need::kRequired;
