@@ -230,6 +230,13 @@ TEST(Files, AClosedStandardOutputIsNeverReusedForAFile) {
 
 // /dev/zero (one endless line of NUL bytes) as every kind of input fails at once with the
 // file named, within 256 MB of address space (it used to grow a buffer until memory ran out).
+// AddressSanitizer reserves terabytes of address space for its shadow memory, so under it the
+// bound is not set (the plain build checks it).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr const char* kAddressSpaceLimit = "";
+#else
+constexpr const char* kAddressSpaceLimit = "ulimit -v 262144; ";
+#endif
 TEST(Files, DevZeroFailsFastWithTheFileNamed) {
     Folder f;
     const char* cases[][2] = {
@@ -247,7 +254,7 @@ TEST(Files, DevZeroFailsFastWithTheFileNamed) {
     };
     for (const auto& c : cases) {
         SCOPED_TRACE(c[0]);
-        const Shell r = sh(f.dir, c[0], "ulimit -v 262144; ");
+        const Shell r = sh(f.dir, c[0], kAddressSpaceLimit);
         EXPECT_EQ(r.status, 2);
         EXPECT_EQ(r.err.rfind(c[1], 0), 0u) << r.err;
         EXPECT_EQ(count_lines(r.err), 1) << r.err;
