@@ -6,6 +6,7 @@
 #include "clino/host/errors.hpp"
 #include "clino/host/fusion/gyro_temperature_file.hpp"
 #include "clino/host/io/command_files.hpp"
+#include "clino/host/sensors/sensor_database.hpp"
 #include "clino/host/fusion/fuse_csv.hpp"
 #include "column_options.hpp"
 #include "commands.hpp"
@@ -119,14 +120,15 @@ void register_fuse(CLI::App& app) {
             return;
         }
         if (opts->input.empty()) throw host::UsageError("input is required (see --help)");
-        host::CommandFiles()
-            .reads("input", opts->input)
+        host::CommandFiles files;
+        files.reads("input", opts->input)
             .reads("--params", opts->params_path)
             .reads("--cal", *cal_file)
-            .reads("--gyro-tempco", *tempco_file)
-            .writes("-o", opts->output)
-            .writes("--save-gyro-tempco", opts->save_gyro_temperature)
-            .check();
+            .reads("--gyro-tempco", *tempco_file);
+        if (host::names_part_file(opts->sensor)) files.reads("--sensor", opts->sensor);
+        else if (!opts->sensor.empty() && opts->sensor != "ideal")
+            files.reads_folder("sensor database", host::default_sensor_dir(), ".json");
+        files.writes("-o", opts->output).writes("--save-gyro-tempco", opts->save_gyro_temperature).check();
         if (!cal_file->empty()) {
             const host::calib::Calibration c = host::calib::read_calibration_file(*cal_file);
             if (c.axes != 3)

@@ -123,6 +123,10 @@ const Collision kCollisions[] = {
      "standard output is the --base file 'cal.json'; write to another file"},
     {"calibrate --method zero in.csv -o out.json >> out.json",
      "-o 'out.json' and standard output are the same file; write each to its own file"},
+    // fuse: --sensor FILE x --save-gyro-tempco, -o
+    {"fuse in.csv --sensor part.json --save-gyro-tempco part.json -o out.csv",
+     "--save-gyro-tempco 'part.json' is the --sensor file; write to another file"},
+    {"fuse in.csv --sensor part.json -o part.json", "-o 'part.json' is the --sensor file; write to another file"},
     // simulate: --sensor FILE x -o, standard output
     {"simulate --sensor part.json -o part.json", "-o 'part.json' is the --sensor file; write to another file"},
     {"simulate --sensor part.json >> part.json",
