@@ -27,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "parallel_for.hpp"
 #include "baselines/baselines.hpp"
 #include "clino/fusion/dynamic_inclinometer.hpp"
 #include "clino/host/errors.hpp"
@@ -99,26 +100,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
     }
 }
 
-// Runs `f(i)` for i in [0, n) on two threads.
-void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f) {
-    std::exception_ptr error;
-    std::vector<std::thread> pool;
-    std::atomic<std::size_t> next{0};
-    std::mutex m;
-    for (int k = 0; k < 2; ++k)
-        pool.emplace_back([&] {
-            for (std::size_t i; (i = next++) < n;) {
-                try {
-                    f(i);
-                } catch (...) {
-                    std::lock_guard<std::mutex> lock(m);
-                    error = std::current_exception();
-                }
-            }
-        });
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-}
+using clino::bench::parallel_for;
 
 // Over the scored rows: the real RMS error, the RMS of the prediction, their ratio and the
 // correlation of the two over time.

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "parallel_for.hpp"
 #include "clino/host/errors.hpp"
 #include "clino/host/fusion/sim_honesty.hpp"
 
@@ -38,26 +39,7 @@ struct Part {
 const std::vector<std::string> kProfiles = {"static",         "random_rests",        "rotations",
                                             "vibration_sine", "vibration_broadband", "vehicle"};
 
-// Runs `f(i)` for i in [0, n) on two threads.
-void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f) {
-    std::exception_ptr error;
-    std::vector<std::thread> pool;
-    std::atomic<std::size_t> next{0};
-    std::mutex m;
-    for (int k = 0; k < 2; ++k)
-        pool.emplace_back([&] {
-            for (std::size_t i; (i = next++) < n;) {
-                try {
-                    f(i);
-                } catch (...) {
-                    std::lock_guard<std::mutex> lock(m);
-                    error = std::current_exception();
-                }
-            }
-        });
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-}
+using clino::bench::parallel_for;
 
 std::string cell(const SimHonesty& h) {
     if (h.rows == 0) return "–";
